@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmanoid VERSION 0.1.0 DESCRIPTION "A simulator and controller toolkit for heterogeneous robot swarms" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWARMANOID_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SWARMANOID_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+
+# Determinism: no fused multiply-add contraction, so that results do not depend on the compiler's
+# choice (and match the robot build).
+# Designated initializers (plugin records) leave fields out on purpose: no warning for that.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+if(SWARMANOID_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# Every plugin and user controller library lands here; the simulator searches it.
+set(SWARMANOID_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/swarmanoid)
+set(SWARMANOID_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_PREFIX}/lib/swarmanoid)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+
+include(cmake/swarmanoid.cmake)
+
+add_subdirectory(common)
+add_subdirectory(simulator)
+add_subdirectory(plugins)
+add_subdirectory(user)
+add_subdirectory(real_robot)
+
+# One target that builds every plugin and controller library (integration tests depend on it).
+get_property(swarmanoid_modules GLOBAL PROPERTY SWARMANOID_MODULES)
+add_custom_target(swarmanoid_all_plugins DEPENDS ${swarmanoid_modules})
+
+if(SWARMANOID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

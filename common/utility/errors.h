@@ -1,0 +1,30 @@
+#pragma once
+// Two kinds of failure: InputError is the user's (a bad file, a bad value, a script that
+// throws); LogicError is ours (a broken invariant). Both carry a context chain that each layer
+// extends ("robot fb3 / behavior assemble / state approach: ...").
+#include <stdexcept>
+#include <string>
+
+namespace swarmanoid {
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+// The user's mistake: bad input, a controller that throws, a missing plugin.
+class InputError : public Error {
+ public:
+  explicit InputError(const std::string& message) : Error(message) {}
+};
+
+// Our mistake: something that should never happen whatever the input.
+class LogicError : public Error {
+ public:
+  explicit LogicError(const std::string& message) : Error(message) {}
+};
+
+// Rethrows the current exception with `context` prepended, keeping its kind.
+[[noreturn]] void RethrowWithContext(const std::string& context);
+
+}  // namespace swarmanoid

@@ -1,0 +1,5 @@
+foreach(engine kinematics2d ode pointmass3d)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${engine}/CMakeLists.txt)
+    add_subdirectory(${engine})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+swarmanoid_add_plugin(kinematics2d kinematics2d_engine.cpp)

@@ -1,0 +1,5 @@
+foreach(robot generic footbot handbot eyebot)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${robot}/CMakeLists.txt)
+    add_subdirectory(${robot})
+  endif()
+endforeach()

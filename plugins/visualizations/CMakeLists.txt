@@ -1,0 +1,5 @@
+foreach(vis text osmesa)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${vis}/CMakeLists.txt)
+    add_subdirectory(${vis})
+  endif()
+endforeach()

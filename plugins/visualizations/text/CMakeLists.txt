@@ -1,0 +1,1 @@
+swarmanoid_add_plugin(text text_visualization.cpp)

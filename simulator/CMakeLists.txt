@@ -1,0 +1,20 @@
+# simulator/: the core (space, entities, plugin interfaces, loader, tick loop) and the command.
+add_library(swarmanoid_simulator SHARED
+  builtin_entities.cpp
+  entity.cpp
+  experiment_loader.cpp
+  geometry.cpp
+  plugin_loader.cpp
+  simulation.cpp
+  space.cpp
+  thread_pool.cpp)
+target_link_libraries(swarmanoid_simulator PUBLIC swarmanoid_common Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(swarmanoid_simulator PRIVATE
+  SWARMANOID_BUILD_PLUGIN_DIR="${SWARMANOID_PLUGIN_DIR}"
+  SWARMANOID_INSTALL_PLUGIN_DIR="${SWARMANOID_INSTALL_PLUGIN_DIR}")
+install(TARGETS swarmanoid_simulator LIBRARY DESTINATION lib)
+
+add_executable(swarmanoid cli/main.cpp)
+target_link_libraries(swarmanoid PRIVATE swarmanoid_simulator)
+target_compile_definitions(swarmanoid PRIVATE SWARMANOID_VERSION="${PROJECT_VERSION}")
+install(TARGETS swarmanoid RUNTIME DESTINATION bin)

@@ -1,0 +1,144 @@
+#include "simulator/plugin_loader.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "common/utility/errors.h"
+
+#ifndef SWARMANOID_BUILD_PLUGIN_DIR
+#define SWARMANOID_BUILD_PLUGIN_DIR ""
+#endif
+#ifndef SWARMANOID_INSTALL_PLUGIN_DIR
+#define SWARMANOID_INSTALL_PLUGIN_DIR ""
+#endif
+
+namespace fs = std::filesystem;
+
+namespace swarmanoid::sim {
+namespace {
+
+using AbiFn = int (*)();
+using RegisterFn = void (*)(PluginRegistrar*);
+
+std::string Canonical(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
+
+}  // namespace
+
+PluginLoader::PluginLoader(PluginRegistry& registry) : registry_(registry) {}
+
+PluginLoader::~PluginLoader() {
+  registry_.Clear();
+  for (auto it = handles_.rbegin(); it != handles_.rend(); ++it) dlclose(*it);
+}
+
+std::vector<std::string> PluginLoader::SearchDirs(const std::string& xml_dir) const {
+  std::vector<std::string> dirs;
+  if (!xml_dir.empty()) dirs.push_back(xml_dir);
+  if (const char* env = std::getenv("SWARMANOID_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string d;
+    while (std::getline(ss, d, ':'))
+      if (!d.empty()) dirs.push_back(d);
+  }
+  for (const char* d : {SWARMANOID_BUILD_PLUGIN_DIR, SWARMANOID_INSTALL_PLUGIN_DIR})
+    if (*d) dirs.emplace_back(d);
+  return dirs;
+}
+
+void PluginLoader::LoadCorePlugins() {
+  std::vector<std::string> found;
+  std::vector<std::string> names;  // one library per file name: the first folder wins
+  for (const auto& dir : SearchDirs("")) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> here;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("libswarmanoid_", 0) == 0 && entry.path().extension() == ".so") here.push_back(entry.path());
+    }
+    std::sort(here.begin(), here.end());
+    for (const auto& p : here) {
+      const std::string name = p.filename().string();
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      names.push_back(name);
+      found.push_back(p.string());
+    }
+  }
+  for (const auto& path : found) Load(path, "");
+}
+
+std::string PluginLoader::Load(const std::string& name, const std::string& xml_dir) {
+  // Candidate file names: as given, then with lib prefix and .so suffix.
+  std::vector<std::string> files = {name};
+  const fs::path p(name);
+  const std::string stem = p.filename().string();
+  const std::string parent = p.parent_path().string();
+  auto with = [&](const std::string& f) { return parent.empty() ? f : parent + "/" + f; };
+  if (stem.rfind("lib", 0) != 0) files.push_back(with("lib" + stem));
+  if (p.extension() != ".so") {
+    files.push_back(with(stem + ".so"));
+    if (stem.rfind("lib", 0) != 0) files.push_back(with("lib" + stem + ".so"));
+  }
+
+  std::vector<std::string> candidates;
+  if (p.is_absolute()) {
+    candidates = files;
+  } else {
+    for (const auto& dir : SearchDirs(xml_dir))
+      for (const auto& f : files) candidates.push_back((fs::path(dir) / f).string());
+  }
+
+  std::ostringstream tried;
+  for (const auto& path : candidates) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) {
+      tried << "\n  " << path << ": no such file";
+      continue;
+    }
+    const std::string canonical = Canonical(path);
+    if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end()) return canonical;
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* err = dlerror();
+      tried << "\n  " << path << ": " << (err ? err : "dlopen failed");
+      continue;
+    }
+    LoadResolved(canonical, handle);
+    return canonical;
+  }
+  throw InputError("cannot load the library '" + name + "'; tried:" + tried.str());
+}
+
+void PluginLoader::LoadResolved(const std::string& path, void* handle) {
+  auto abi = reinterpret_cast<AbiFn>(dlsym(handle, "swarmanoid_plugin_abi_version"));
+  auto reg = reinterpret_cast<RegisterFn>(dlsym(handle, "swarmanoid_plugin_register"));
+  if (!abi || !reg) {
+    dlclose(handle);
+    throw InputError("the library " + path +
+                     " is not a swarmanoid plugin: it lacks the symbol " +
+                     (abi ? "swarmanoid_plugin_register" : "swarmanoid_plugin_abi_version") +
+                     " (build it with swarmanoid_add_plugin or swarmanoid_add_controller)");
+  }
+  if (abi() != kPluginAbiVersion) {
+    const int found = abi();
+    dlclose(handle);
+    throw InputError("the library " + path + " was built for plugin ABI version " +
+                     std::to_string(found) + ", but this swarmanoid has version " +
+                     std::to_string(kPluginAbiVersion) + ": rebuild it");
+  }
+  handles_.push_back(handle);
+  loaded_.push_back(path);
+  registry_.SetCurrentLibrary(path);
+  reg(&registry_);
+  registry_.SetCurrentLibrary("");
+}
+
+}  // namespace swarmanoid::sim

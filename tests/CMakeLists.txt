@@ -1,0 +1,32 @@
+find_package(Catch2 3 REQUIRED)
+include(Catch)
+
+# Unit tests: common/ and user/behaviors/ driven by hand-made inputs, no simulator.
+file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+if(unit_sources)
+  add_executable(unit_tests ${unit_sources})
+  target_link_libraries(unit_tests PRIVATE swarmanoid_common Catch2::Catch2WithMain)
+  if(TARGET swarmanoid_behaviors)
+    target_link_libraries(unit_tests PRIVATE swarmanoid_behaviors)
+  endif()
+  target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  catch_discover_tests(unit_tests TEST_PREFIX "unit: " DISCOVERY_MODE PRE_TEST)
+endif()
+
+# Integration tests: the simulator core with real plugin .so files and real experiment files.
+file(GLOB_RECURSE integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+if(integration_sources)
+  add_executable(integration_tests ${integration_sources})
+  target_link_libraries(integration_tests PRIVATE swarmanoid_simulator Catch2::Catch2WithMain)
+  target_include_directories(integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(integration_tests PRIVATE
+    SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SWARMANOID_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    SWARMANOID_CLI="$<TARGET_FILE:swarmanoid>")
+  # The tests need every plugin and controller built.
+  add_dependencies(integration_tests swarmanoid_all_plugins)
+  catch_discover_tests(integration_tests TEST_PREFIX "integration: "
+    DISCOVERY_MODE PRE_TEST
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}")
+endif()

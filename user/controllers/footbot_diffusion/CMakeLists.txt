@@ -1,0 +1,1 @@
+swarmanoid_add_controller(footbot_diffusion footbot_diffusion.cpp)
