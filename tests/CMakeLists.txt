@@ -13,6 +13,8 @@ if(unit_sources)
   catch_discover_tests(unit_tests TEST_PREFIX "unit: " DISCOVERY_MODE PRE_TEST)
 endif()
 
+add_subdirectory(plugins)
+
 # Integration tests: the simulator core with real plugin .so files and real experiment files.
 file(GLOB_RECURSE integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 if(integration_sources)
@@ -22,11 +24,12 @@ if(integration_sources)
   target_compile_definitions(integration_tests PRIVATE
     SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMANOID_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    SWARMANOID_CLI="$<TARGET_FILE:swarmanoid>")
+    SWARMANOID_CLI="$<TARGET_FILE:swarmanoid>"
+    SWARMANOID_TEST_PLUGIN_DIR="${SWARMANOID_TEST_PLUGIN_DIR}")
   # The tests need every plugin and controller built.
-  add_dependencies(integration_tests swarmanoid_all_plugins)
+  add_dependencies(integration_tests swarmanoid_all_plugins swarmanoid_test_plugins swarmanoid)
   catch_discover_tests(integration_tests TEST_PREFIX "integration: "
     DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}")
+    PROPERTIES ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}:${SWARMANOID_TEST_PLUGIN_DIR}")
 endif()

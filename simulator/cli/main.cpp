@@ -221,7 +221,10 @@ int Query(const std::vector<std::string>& args) {
   }
   if (shown == 0) {
     std::vector<std::string> names;
-    for (const auto* e : all) names.push_back(e->info.name);
+    for (const auto* e : all) {
+      names.push_back(e->info.name);
+      names.push_back(e->info.name.substr(0, e->info.name.find(':')));
+    }
     std::string message = "no plugin or kind named '" + filter + "'";
     const std::string near = NearestName(filter, names);
     if (!near.empty()) message += "; did you mean '" + near + "'?";

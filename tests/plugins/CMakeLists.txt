@@ -1,0 +1,19 @@
+# Libraries used only by the tests, built as real .so files into their own folder (not the
+# plugin folder users see): a controller that throws, a library that is not a plugin, a plugin
+# of another ABI version, a controller that drives at fixed wheel speeds.
+set(test_plugin_dir ${CMAKE_BINARY_DIR}/tests/plugins)
+set(SWARMANOID_TEST_PLUGIN_DIR ${test_plugin_dir} PARENT_SCOPE)
+
+foreach(name test_controllers)
+  swarmanoid_add_controller(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${test_plugin_dir})
+endforeach()
+
+add_library(not_a_plugin MODULE not_a_plugin.cpp)
+set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${test_plugin_dir} PREFIX "lib")
+
+add_library(wrong_abi MODULE wrong_abi.cpp)
+set_target_properties(wrong_abi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${test_plugin_dir} PREFIX "lib")
+target_link_libraries(wrong_abi PRIVATE swarmanoid_common)
+
+add_custom_target(swarmanoid_test_plugins DEPENDS test_controllers not_a_plugin wrong_abi)

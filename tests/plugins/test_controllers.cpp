@@ -1,0 +1,63 @@
+// Controllers for the tests.
+//   test_wheels_controller: constant wheel speeds (params left, right in cm/s), LEDs from `color`.
+//   test_throwing_controller: throws from ControlStep at tick `throw_at` (or from Init when
+//                             throw_at = 0).
+#include <stdexcept>
+
+#include "common/control_interface/ci_controller.h"
+#include "common/control_interface/ci_differential_steering_actuator.h"
+#include "common/control_interface/ci_leds_actuator.h"
+
+namespace {
+
+using namespace swarmanoid;
+
+class WheelsController : public CCI_Controller {
+ public:
+  void Init(const ConfigNode& params) override {
+    wheels_ = &GetActuator<CCI_DifferentialSteeringActuator>("differential_steering");
+    left_ = params.Get<double>("left", 0.0);
+    right_ = params.Get<double>("right", 0.0);
+    if (HasActuator("leds")) {
+      leds_ = &GetActuator<CCI_LEDsActuator>("leds");
+      color_ = params.Get<Color>("color", Color::Black());
+    }
+  }
+  void ControlStep() override {
+    wheels_->SetLinearVelocity(left_, right_);
+    if (leds_) leds_->SetAllColors(color_);
+  }
+
+ private:
+  CCI_DifferentialSteeringActuator* wheels_ = nullptr;
+  CCI_LEDsActuator* leds_ = nullptr;
+  double left_ = 0, right_ = 0;
+  Color color_;
+};
+
+class ThrowingController : public CCI_Controller {
+ public:
+  void Init(const ConfigNode& params) override {
+    throw_at_ = params.Get<std::uint64_t>("throw_at", 5);
+    if (throw_at_ == 0) throw std::runtime_error("cannot initialise (on purpose)");
+  }
+  void ControlStep() override {
+    if (Tick() == throw_at_) throw std::out_of_range("boom at tick " + std::to_string(Tick()));
+  }
+
+ private:
+  std::uint64_t throw_at_ = 5;
+};
+
+}  // namespace
+
+SWARMANOID_REGISTER_CONTROLLER(WheelsController,
+                               {.name = "test_wheels_controller",
+                                .short_description = "Test: constant wheel speeds",
+                                .parameters = {{"left", "double", "0", "cm/s", ""},
+                                               {"right", "double", "0", "cm/s", ""},
+                                               {"color", "color", "black", "", ""}}})
+SWARMANOID_REGISTER_CONTROLLER(ThrowingController,
+                               {.name = "test_throwing_controller",
+                                .short_description = "Test: throws at a given tick",
+                                .parameters = {{"throw_at", "int", "5", "ticks", "0 = throw from Init"}}})
