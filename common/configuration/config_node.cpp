@@ -383,14 +383,22 @@ ConfigDocument ConfigDocument::Parse(const std::string& text, const std::string&
 ConfigNode ConfigDocument::Root() const { return ConfigNode(doc_->RootElement(), file_); }
 
 void ConfigDocument::ApplyOverride(const std::string& assignment) {
-  const auto eq = assignment.find('=');
   const auto fail = [&](const std::string& why) -> void {
     throw InputError("--set " + assignment + ": " + why);
   };
+  // The value starts at the first '=' outside brackets ([@id='x'] holds one too).
+  std::size_t eq = std::string::npos;
+  int depth = 0;
+  for (std::size_t i = 0; i < assignment.size() && eq == std::string::npos; ++i) {
+    if (assignment[i] == '[') ++depth;
+    else if (assignment[i] == ']') --depth;
+    else if (assignment[i] == '=' && depth == 0) eq = i;
+  }
   if (eq == std::string::npos) fail("expected path/to/element/@attribute=value");
   std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const auto at = path.rfind('@');
+  if (at != std::string::npos && path.find(']', at) != std::string::npos) fail("the path must end with /@attribute");
   if (at == std::string::npos || at == path.size() - 1) fail("the path must end with /@attribute");
   const std::string attribute = path.substr(at + 1);
   path = path.substr(0, at);
