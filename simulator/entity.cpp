@@ -1,5 +1,6 @@
 #include "simulator/entity.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/control_interface/ci_controller.h"
@@ -14,7 +15,13 @@ double Shape::BoundingRadius() const {
 
 void BodyPart::SetYaw(math::Radians y) {
   yaw = y.SignedNormalized();
-  orientation = math::Quaternion(Eigen::AngleAxisd(yaw.Value(), math::Vector3::UnitZ()));
+  cos_yaw = std::cos(yaw.Value());
+  sin_yaw = std::sin(yaw.Value());
+  // The half angle from the whole one, without more trigonometry: yaw/2 is in (-pi/2, pi/2],
+  // so its cosine is the non-negative root.
+  const double half_cos = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_yaw)));
+  const double half_sin = half_cos > 1e-9 ? 0.5 * sin_yaw / half_cos : 1.0;
+  orientation = math::Quaternion(half_cos, 0.0, 0.0, half_sin);
 }
 
 ControllablePart::ControllablePart() = default;

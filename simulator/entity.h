@@ -40,9 +40,11 @@ struct BodyPart {
   math::Vector3 position = {0, 0, 0};  // m; the centre of the body's base
   math::Quaternion orientation = math::Quaternion::Identity();
   math::Radians yaw;  // kept with orientation: the heading used by the 2D engines
+  double cos_yaw = 1.0, sin_yaw = 0.0;  // of `yaw`, cached for the hot paths
   bool movable = false;
   double mass_kg = 1.0;
 
+  // Sets yaw (normalised), its cosine and sine, and a level orientation about z.
   void SetYaw(math::Radians y);
 };
 

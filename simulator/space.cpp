@@ -14,20 +14,12 @@ void SpatialGrid::Configure(const math::Vector2& min_corner, const math::Vector2
                             double cell_m) {
   min_ = min_corner;
   cell_ = cell_m;
+  inverse_cell_ = 1.0 / cell_m;
   const math::Vector2 extent = max_corner - min_corner;
   columns_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_)));
   rows_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_)));
   starts_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
   items_.clear();
-}
-
-int SpatialGrid::CellX(double x) const {
-  const int c = static_cast<int>(std::floor((x - min_.x()) / cell_));
-  return std::clamp(c, 0, columns_ - 1);
-}
-int SpatialGrid::CellY(double y) const {
-  const int c = static_cast<int>(std::floor((y - min_.y()) / cell_));
-  return std::clamp(c, 0, rows_ - 1);
 }
 
 void SpatialGrid::BuildCentres(const std::vector<BodyRecord>& bodies, std::uint32_t begin,
@@ -156,10 +148,10 @@ void Space::BuildIndex() {
   max_movable_radius_ = 0.0;
   for (std::uint32_t b = num_static_; b < bodies_.size(); ++b)
     max_movable_radius_ = std::max(max_movable_radius_, bodies_[b].radius);
-  const double cell = std::max(0.25, 2.0 * max_movable_radius_);
+  const double cell = std::max(0.5, 4.0 * max_movable_radius_);
   // Bodies may stand a little outside the arena: pad the grid by a cell.
   const math::Vector2 pad(cell, cell);
-  static_grid_.Configure(ArenaMin() - pad, ArenaMax() + pad, cell);
+  static_grid_.Configure(ArenaMin() - pad, ArenaMax() + pad, 2.0 * cell);
   movable_grid_.Configure(ArenaMin() - pad, ArenaMax() + pad, cell);
   static_grid_.BuildCovering(bodies_, 0, num_static_);
   movable_grid_.BuildCentres(bodies_, num_static_, static_cast<std::uint32_t>(bodies_.size()));
@@ -170,8 +162,8 @@ void Space::Refresh(std::uint32_t body) {
   BodyRecord& r = bodies_[body];
   const Entity& e = *entities_[r.entity];
   r.center = e.body.position.head<2>();
-  r.cos_yaw = e.body.yaw.Cos();
-  r.sin_yaw = e.body.yaw.Sin();
+  r.cos_yaw = e.body.cos_yaw;
+  r.sin_yaw = e.body.sin_yaw;
   r.z_top = e.body.position.z() + e.body.shape.Height();
 }
 

@@ -35,8 +35,14 @@ class SpatialGrid {
   // Each body of bodies[begin, end) in every cell its bounding box overlaps.
   void BuildCovering(const std::vector<BodyRecord>& bodies, std::uint32_t begin, std::uint32_t end);
 
-  int CellX(double x) const;
-  int CellY(double y) const;
+  int CellX(double x) const {
+    const int c = static_cast<int>((x - min_.x()) * inverse_cell_);
+    return x < min_.x() ? 0 : (c >= columns_ ? columns_ - 1 : c);
+  }
+  int CellY(double y) const {
+    const int c = static_cast<int>((y - min_.y()) * inverse_cell_);
+    return y < min_.y() ? 0 : (c >= rows_ ? rows_ - 1 : c);
+  }
   int Columns() const { return columns_; }
   int Rows() const { return rows_; }
   double CellSize() const { return cell_; }
@@ -48,6 +54,7 @@ class SpatialGrid {
   std::size_t Cell(int cx, int cy) const { return static_cast<std::size_t>(cy) * columns_ + cx; }
   math::Vector2 min_ = {0, 0};
   double cell_ = 1.0;
+  double inverse_cell_ = 1.0;
   int columns_ = 1, rows_ = 1;
   std::vector<std::uint32_t> starts_;  // columns*rows + 1
   std::vector<std::uint32_t> items_;

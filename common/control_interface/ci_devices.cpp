@@ -21,6 +21,16 @@ CCI_FootBotProximitySensor::CCI_FootBotProximitySensor() {
 }
 CCI_FootBotProximitySensor::~CCI_FootBotProximitySensor() = default;
 
+const std::array<math::Vector2, CCI_FootBotProximitySensor::kNumSensors>&
+CCI_FootBotProximitySensor::Directions() {
+  static const auto directions = [] {
+    std::array<math::Vector2, kNumSensors> d;
+    for (std::size_t i = 0; i < kNumSensors; ++i) d[i] = math::FromPolar(1.0, SensorAngle(i));
+    return d;
+  }();
+  return directions;
+}
+
 math::Radians CCI_FootBotProximitySensor::SensorAngle(std::size_t index, std::size_t count) {
   return math::Radians((static_cast<double>(index) + 0.5) * math::kTwoPi /
                        static_cast<double>(count))

@@ -4,6 +4,7 @@
 
 #include "common/control_interface/ci_sensor.h"
 #include "common/math/angles.h"
+#include "common/math/vectors.h"
 
 namespace swarmanoid {
 
@@ -36,6 +37,9 @@ class CCI_FootBotProximitySensor : public CCI_Sensor {
 
   // The angle of sensor i of a ring of `count` sensors laid out as above.
   static math::Radians SensorAngle(std::size_t index, std::size_t count = kNumSensors);
+  // Unit vectors along each sensor's direction (cos, sin of its angle), computed once: summing
+  // value * Direction(i) costs no trigonometry per tick.
+  static const std::array<math::Vector2, kNumSensors>& Directions();
 
  protected:
   Readings readings_;

@@ -56,17 +56,28 @@ class Kinematics2DEngine final : public sim::PhysicsEngine {
         b.new_pos = b.old_pos;
         b.new_yaw = e.body.yaw;
         b.moving = false;
+        b.turning = false;
         if (!e.wheels) continue;
         const double l = 0.01 * e.wheels->left_cm_s, r = 0.01 * e.wheels->right_cm_s;  // m/s
         const double v = 0.5 * (l + r);
         const double w = (r - l) / e.wheels->interwheel_distance_m;
         const double yaw = e.body.yaw.Value();
         const double dtheta = w * dt;
+        b.turning = dtheta != 0.0;
+        if (!b.turning) {
+          // Straight: no trigonometry, the cached heading will do.
+          const double d = v * dt;
+          b.new_pos = b.old_pos + math::Vector2(d * e.body.cos_yaw, d * e.body.sin_yaw);
+          b.moving = d != 0.0;
+          continue;
+        }
         // The chord of the arc: length 2 (v/w) sin(dtheta/2), along the mean heading.
         const double chord = std::abs(dtheta) < 1e-12 ? v * dt : 2.0 * (v / w) * std::sin(0.5 * dtheta);
-        const double heading = yaw + 0.5 * dtheta;
-        b.new_pos = b.old_pos + math::Vector2(chord * std::cos(heading), chord * std::sin(heading));
-        b.new_yaw = math::Radians(yaw + dtheta).SignedNormalized();
+        if (chord != 0.0) {
+          const double heading = yaw + 0.5 * dtheta;
+          b.new_pos = b.old_pos + math::Vector2(chord * std::cos(heading), chord * std::sin(heading));
+        }
+        b.new_yaw = math::Radians(yaw + dtheta);
         b.moving = chord != 0.0;
       }
     });
@@ -117,7 +128,7 @@ class Kinematics2DEngine final : public sim::PhysicsEngine {
           e.body.position.x() = b.new_pos.x();
           e.body.position.y() = b.new_pos.y();
         }
-        e.body.SetYaw(b.new_yaw);
+        if (b.turning) e.body.SetYaw(b.new_yaw);
       }
     });
   }
@@ -127,7 +138,7 @@ class Kinematics2DEngine final : public sim::PhysicsEngine {
     math::Vector2 old_pos, new_pos;
     math::Radians new_yaw;
     double radius = 0;
-    bool moving = false, blocked = false;
+    bool moving = false, blocked = false, turning = false;
     std::vector<std::uint32_t> candidates;
   };
 

@@ -42,7 +42,7 @@ class ProximitySensor final : public CCI_FootBotProximitySensor, public sim::Sim
       if (space_->Body(c).entity != self) candidates_[n++] = c;
     candidates_.resize(n);
 
-    const double cy = body.yaw.Cos(), sy = body.yaw.Sin();
+    const double cy = body.cos_yaw, sy = body.sin_yaw;
     for (std::size_t i = 0; i < kNumSensors; ++i) {
       double best = range_;
       if (n != 0) {

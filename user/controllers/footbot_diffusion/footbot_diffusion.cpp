@@ -36,9 +36,11 @@ void FootBotDiffusion::DrawWalk() {
 
 void FootBotDiffusion::ControlStep() {
   double x = 0, y = 0;
-  for (const auto& r : proximity_->GetReadings()) {
-    x += r.value * r.angle.Cos();
-    y += r.value * r.angle.Sin();
+  const auto& readings = proximity_->GetReadings();
+  const auto& directions = CCI_FootBotProximitySensor::Directions();
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    x += readings[i].value * directions[i].x();
+    y += readings[i].value * directions[i].y();
   }
   const double length = std::hypot(x, y);
   const double angle = std::atan2(y, x);
