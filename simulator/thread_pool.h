@@ -3,6 +3,7 @@
 // contiguous chunks taken from an atomic counter; the caller's thread works too. Work on
 // different indices must be independent, which makes the result the same for any thread count.
 #include <atomic>
+#include <cstdint>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -49,13 +50,15 @@ class ThreadPool {
   void WorkerLoop();
 
   std::vector<std::thread> workers_;
+  // A new job is published by bumping generation_; workers spin on it briefly (the phases of a
+  // tick follow each other within microseconds) and then sleep on wake_.
+  std::atomic<const Job*> job_{nullptr};
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<unsigned> busy_{0};
+  std::atomic<std::size_t> next_{0};
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const Job* job_ = nullptr;
-  std::uint64_t generation_ = 0;
-  unsigned busy_ = 0;
-  bool stop_ = false;
-  std::atomic<std::size_t> next_{0};
+  bool stop_ = false;  // guarded by mutex_
 };
 
 }  // namespace swarmanoid::sim
