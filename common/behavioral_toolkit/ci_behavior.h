@@ -1,0 +1,89 @@
+#pragma once
+// CCI_Behavior<TState>: one reusable piece of robot behavior, stepped once per tick on a robot
+// state (CCI_FootBotState, ...). It reads the state's sensor snapshot and writes desired actuator
+// values into it.
+//
+// Composition:
+//   sequential  step sub-behaviors one after the other on the same state: a later one overrides
+//               an earlier one exactly where it writes (subsumption), see CCI_SequenceBehavior;
+//   parallel    step sub-behaviors on copies of the state, then a combiner decides what goes back
+//               (TState::OverrideDesires), see user/behaviors/follow_led_chain.h.
+#include <memory>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "common/configuration/config_node.h"
+#include "common/plugin/plugin.h"
+#include "common/utility/errors.h"
+
+namespace swarmanoid {
+
+template <typename TState>
+class CCI_Behavior {
+ public:
+  using State = TState;
+
+  explicit CCI_Behavior(std::string name) : name_(std::move(name)) {}
+  virtual ~CCI_Behavior() = default;
+  CCI_Behavior(const CCI_Behavior&) = delete;
+  CCI_Behavior& operator=(const CCI_Behavior&) = delete;
+
+  // `params` is the controller's <params> element (Valid() is false when it has none); a
+  // behavior reads the attributes it declares in Parameters().
+  virtual void Init(const ConfigNode& params) { (void)params; }
+  virtual void Step(TState& state) = 0;
+  virtual void Reset() {}
+  virtual void Destroy() {}
+
+  const std::string& Name() const { return name_; }
+  // The attributes of <params> this behavior and its sub-behaviors read: the behavior controller
+  // refuses any other, suggesting the near miss.
+  virtual std::vector<ParameterSpec> Parameters() const { return {}; }
+
+ protected:
+  // Steps a sub-behavior, naming it in any error ("behavior go_to_led: ...").
+  static void StepChild(CCI_Behavior& child, TState& state) {
+    try {
+      child.Step(state);
+    } catch (...) {
+      RethrowWithContext("behavior " + child.Name());
+    }
+  }
+  static void InitChild(CCI_Behavior& child, const ConfigNode& params) {
+    try {
+      child.Init(params);
+    } catch (...) {
+      RethrowWithContext("behavior " + child.Name());
+    }
+  }
+
+ private:
+  std::string name_;
+};
+
+// Appends `more` to `specs`, skipping names already there (sub-behaviors sharing parameters).
+inline void AppendParameters(std::vector<ParameterSpec>& specs, const std::vector<ParameterSpec>& more) {
+  for (const auto& spec : more) {
+    bool seen = false;
+    for (const auto& s : specs) seen = seen || s.name == spec.name;
+    if (!seen) specs.push_back(spec);
+  }
+}
+
+// A default value as the text of a ParameterSpec ("0.5", "12", "true"), so that a behavior's
+// defaults are written once, in its parameter struct.
+template <typename T>
+std::string DefaultText(const T& value) {
+  std::ostringstream out;
+  if constexpr (std::is_same_v<T, bool>)
+    out << (value ? "true" : "false");
+  else
+    out << value;
+  return out.str();
+}
+
+}  // namespace swarmanoid

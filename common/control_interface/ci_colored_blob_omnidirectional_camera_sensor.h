@@ -1,0 +1,22 @@
+#pragma once
+#include <vector>
+
+#include "common/control_interface/ci_colored_blob.h"
+#include "common/control_interface/ci_sensor.h"
+
+namespace swarmanoid {
+
+// The foot-bot's omnidirectional camera (a camera looking up into a conic mirror), reduced to the
+// coloured blobs it sees around the robot. Off until enabled (Enable/Disable): a disabled camera
+// has no blobs.
+class CCI_ColoredBlobOmnidirectionalCameraSensor : public CCI_Sensor {
+ public:
+  CCI_ColoredBlobOmnidirectionalCameraSensor() { enabled_ = false; }
+  ~CCI_ColoredBlobOmnidirectionalCameraSensor() override;
+  const std::vector<ColoredBlob>& GetBlobs() const { return blobs_; }
+
+ protected:
+  std::vector<ColoredBlob> blobs_;
+};
+
+}  // namespace swarmanoid

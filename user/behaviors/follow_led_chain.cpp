@@ -1,0 +1,54 @@
+#include "user/behaviors/follow_led_chain.h"
+
+namespace swarmanoid::behaviors {
+
+FollowLEDChain::FollowLEDChain() : PrefixedBehavior("follow_led_chain", "follow_led_chain") {
+  constexpr const char* kNames[kNumLinks] = {"white", "green", "cyan"};
+  for (std::size_t i = 0; i < kNumLinks; ++i)
+    links_[i] = std::make_unique<GoToLED>("go_to_led", kColors[i], std::string("go_to_led_") + kNames[i]);
+  fsm_.AddState(kWhite, "white").AddTransition("reached", kGreen);
+  fsm_.AddState(kGreen, "green").AddTransition("reached", kCyan);
+  fsm_.AddState(kCyan, "cyan").AddTransition("reached", kCyan);
+  fsm_.SetStartState(kWhite);
+}
+
+void FollowLEDChain::Init(const ConfigNode& params) {
+  threshold_m_ = params.GetInRange(Key("threshold"), 0.2, 0.0, 1000.0);
+  for (auto& link : links_) InitChild(*link, params);
+}
+
+void FollowLEDChain::Step(CCI_FootBotState& state) {
+  fsm_.Bind(state);
+  try {
+    // Parallel: every link sees the same snapshot, none sees another's desires.
+    for (std::size_t i = 0; i < kNumLinks; ++i) {
+      copies_[i] = state;
+      StepChild(*links_[i], copies_[i]);
+    }
+    // Combiner: the current link's desires go back; reaching its LED advances the chain.
+    const int current = fsm_.GetStateID();
+    state.OverrideDesires(copies_[current]);
+    const GoToLED& link = *links_[current];
+    if (link.BlobSeen() && link.BlobDistance() < threshold_m_) fsm_.Input("reached");
+  } catch (...) {
+    RethrowWithContext("state " + fsm_.GetStateName());
+  }
+}
+
+void FollowLEDChain::Reset() {
+  fsm_.Reset();
+  for (auto& link : links_) link->Reset();
+}
+
+void FollowLEDChain::Destroy() {
+  for (auto& link : links_) link->Destroy();
+}
+
+std::vector<ParameterSpec> FollowLEDChain::Parameters() const {
+  std::vector<ParameterSpec> specs = {
+      Spec("threshold", "double", "0.2", "m", "distance to the current LED at which the chain advances")};
+  for (const auto& link : links_) AppendParameters(specs, link->Parameters());
+  return specs;
+}
+
+}  // namespace swarmanoid::behaviors

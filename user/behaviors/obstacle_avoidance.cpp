@@ -1,0 +1,98 @@
+#include "user/behaviors/obstacle_avoidance.h"
+
+#include "user/behaviors/wheels_from_vector.h"
+
+namespace swarmanoid::behaviors {
+
+ObstacleAvoidance::ObstacleAvoidance(std::string prefix)
+    : PrefixedBehavior("obstacle_avoidance", std::move(prefix)) {
+  SetParams(params_);
+}
+
+void ObstacleAvoidance::Init(const ConfigNode& params) {
+  const Params d;
+  Params p;
+  const std::string method = params.Get<std::string>(Key("method"), "vector");
+  if (method == "dummy")
+    p.method = Method::kDummy;
+  else if (method == "vector")
+    p.method = Method::kVector;
+  else
+    params.Fail("expected dummy or vector, found \"" + method + "\"", Key("method"));
+  p.threshold = params.GetInRange(Key("threshold"), d.threshold, 0.0, 24.0);
+  p.speed_cm_s = params.GetInRange(Key("speed"), d.speed_cm_s, 0.0, 1000.0);
+  p.alpha = params.GetInRange(Key("alpha"), d.alpha, 0.0, 1.0);
+  p.window = params.GetInRange<unsigned>(Key("window"), static_cast<unsigned>(d.window), 1u, 10000u);
+  SetParams(p);
+}
+
+void ObstacleAvoidance::SetParams(const Params& params) {
+  filter_.SetAlpha(params.alpha);
+  filter_.SetWindow(params.window);
+  params_ = params;
+}
+
+void ObstacleAvoidance::Step(CCI_FootBotState& state) {
+  seen_ = false;
+  if (params_.method == Method::kDummy)
+    StepDummy(state);
+  else
+    StepVector(state);
+}
+
+void ObstacleAvoidance::StepDummy(CCI_FootBotState& state) {
+  const auto& readings = state.GetProximityReadings();
+  std::size_t strongest = 0;
+  for (std::size_t i = 1; i < readings.size(); ++i)
+    if (readings[i].value > readings[strongest].value) strongest = i;
+  if (!(readings[strongest].value > params_.threshold)) return;
+  seen_ = true;
+  angle_ = readings[strongest].angle;
+  // Away from the obstacle: right (clockwise) when it is on the left.
+  const double s = params_.speed_cm_s;
+  if (angle_.Value() > 0)
+    state.SetWheelsVelocity(s, -s);
+  else
+    state.SetWheelsVelocity(-s, s);
+}
+
+void ObstacleAvoidance::StepVector(CCI_FootBotState& state) {
+  // The ring's directions are fixed: no trigonometry per tick. Plain doubles keep the sum in
+  // registers.
+  const auto& readings = state.GetProximityReadings();
+  const auto& directions = CCI_FootBotProximitySensor::Directions();
+  double x = 0.0, y = 0.0;
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    x += readings[i].value * directions[i].x();
+    y += readings[i].value * directions[i].y();
+  }
+  const math::Vector2 filtered = filter_.Filter(math::Vector2(x, y));
+  // Squared lengths: no square root on the common, obstacle-free path.
+  if (!(filtered.squaredNorm() > params_.threshold * params_.threshold)) return;
+  seen_ = true;
+  angle_ = math::Angle(filtered);
+  // Opposite of angle_ (in (-pi, pi]) without a general normalisation.
+  double away = angle_.Value() + math::kPi;
+  if (away > math::kPi) away -= math::kTwoPi;
+  const auto wheels =
+      WheelsSpeedFromDirection(params_.speed_cm_s, math::Radians(away), WheelsMode::kNoReverse);
+  state.SetWheelsVelocity(wheels.left_cm_s, wheels.right_cm_s);
+}
+
+void ObstacleAvoidance::Reset() {
+  filter_.Reset();
+  seen_ = false;
+}
+
+std::vector<ParameterSpec> ObstacleAvoidance::Parameters() const {
+  const Params d;
+  return {
+      Spec("method", "string", "vector", "", "dummy (turn from the strongest reading) or vector"),
+      Spec("threshold", "double", DefaultText(d.threshold), "", "reading (dummy) or filtered sum length (vector) above which an obstacle is seen"),
+      Spec("speed", "double", DefaultText(d.speed_cm_s), "cm/s", "wheel speed while avoiding"),
+      Spec("alpha", "double", DefaultText(d.alpha), "", "vector filter recency factor in [0, 1]"),
+      Spec("window", "unsigned", DefaultText(d.window), "ticks", "vector filter window"),
+  };
+}
+
+}  // namespace swarmanoid::behaviors

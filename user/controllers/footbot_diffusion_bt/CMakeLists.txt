@@ -1,0 +1,2 @@
+swarmanoid_add_controller(footbot_diffusion_bt footbot_diffusion_bt.cpp)
+target_link_libraries(footbot_diffusion_bt PRIVATE swarmanoid_behaviors)
