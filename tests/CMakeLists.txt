@@ -33,3 +33,9 @@ if(integration_sources)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}:${SWARMANOID_TEST_PLUGIN_DIR}")
 endif()
+
+# Tools for users, tested as users run them.
+add_test(NAME "tools: create_behavior_controller.sh generates code that builds and runs"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/generated_controller_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("tools: create_behavior_controller.sh generates code that builds and runs" PROPERTIES
+  ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}" TIMEOUT 300)
