@@ -273,8 +273,8 @@ class ExperimentLoader {
     if (pose) {
       p = *pose;
       if (auto body = xml.Child("body")) body->Fail("a distributed entity takes its pose from <distribute>; remove <body>");
-    } else if (!e->body.solid && !xml.Child("body")) {
-      // A bodiless entity (the floor) may leave its pose out: the arena's centre, on the floor.
+    } else if (e->FindPart<FloorPart>() && !xml.Child("body")) {
+      // The floor may leave its pose out: the arena's centre, on the floor.
       p.position = sim_.space_.ArenaCenter();
       p.position.z() = floor_z_;
       p.orientation_deg = math::Vector3(0, 0, 0);

@@ -1,5 +1,6 @@
 // <light id="l0" color="yellow" intensity="1"><body position="x,y,z"/></light> — a light
-// source, with no body: robots drive through it, nothing is occluded by it.
+// source, with no body: robots drive through it, nothing is occluded by it. Like any entity it
+// needs a <body> for its position (or a <distribute> block).
 //
 // It is a one-LED entity (its LED at its position, of its colour), so cameras see it through
 // the LED media like any LED: a chain of coloured LEDs on the ceiling for the foot-bots'
@@ -16,7 +17,6 @@ namespace {
 class LightType final : public sim::EntityType {
  public:
   void Build(const ConfigNode& xml, sim::Entity& e) override {
-    xml.RequiredChild("body");  // a light without a position makes no sense
     e.body.shape.kind = sim::Shape::Kind::kCylinder;
     e.body.movable = false;
     e.body.solid = false;

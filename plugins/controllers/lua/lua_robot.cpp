@@ -83,8 +83,9 @@ int StateIsCopy(lua_State* L) {
   return 1;
 }
 
+// Metamethods are reachable from scripts (state.__gc): they check what they are given.
 int StateGc(lua_State* L) {
-  auto* box = static_cast<StateBox*>(lua_touserdata(L, 1));
+  auto* box = static_cast<StateBox*>(Context::Of(L).TestUserdata(L, 1, Context::Meta::kState));
   if (!box || !box->owned || !box->state) return 0;
   switch (box->kind) {
     case RobotKind::kFootBot: static_cast<CCI_FootBotState*>(box->state)->~CCI_FootBotState(); break;
@@ -96,7 +97,7 @@ int StateGc(lua_State* L) {
 }
 
 int StateToString(lua_State* L) {
-  auto* box = static_cast<StateBox*>(lua_touserdata(L, 1));
+  auto* box = static_cast<StateBox*>(Context::Of(L).CheckUserdata(L, 1, Context::Meta::kState, "robot state"));
   lua_pushfstring(L, "%s state%s", RobotKindName(box->kind), box->owned ? " (copy)" : "");
   return 1;
 }
@@ -110,15 +111,20 @@ const luaL_Reg kStateMethods[] = {{"copy", Guarded<StateCopy>},
                                   {nullptr, nullptr}};
 
 void NewStateMetatable(lua_State* L, RobotKind kind) {
+  // The methods live in the metatable itself (__index = the metatable): a method call touches
+  // one table, not two; with a thousand robots each robot's tables are out of cache by its next
+  // tick. __metatable keeps scripts from reaching it; __gc may be called by hand, harmlessly.
   luaL_newmetatable(L, MetaName(kind));
   Context::Of(L).RegisterMetatable(Context::Meta::kState, -1);
-  lua_newtable(L);
   luaL_setfuncs(L, kStateMethods, 0);
   if (kind == RobotKind::kFootBot) luaL_setfuncs(L, kFootBotStateMethods, 0);
+  lua_pushvalue(L, -1);
   lua_setfield(L, -2, "__index");
+  lua_pushliteral(L, "locked");
+  lua_setfield(L, -2, "__metatable");
   lua_pushcfunction(L, StateGc);
   lua_setfield(L, -2, "__gc");
-  lua_pushcfunction(L, StateToString);
+  lua_pushcfunction(L, Guarded<StateToString>);
   lua_setfield(L, -2, "__tostring");
   lua_pushliteral(L, "robot state");
   lua_setfield(L, -2, "__name");
@@ -128,6 +134,7 @@ void NewStateMetatable(lua_State* L, RobotKind kind) {
 // __index of a device table: upvalue 1 maps field names to ids. The value read is stored in the
 // table until the next snapshot.
 int DeviceIndex(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
   lua_pushvalue(L, 2);
   if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNUMBER) return 1;  // nil: not a field
   const int id = static_cast<int>(lua_tointeger(L, -1));
@@ -274,6 +281,8 @@ void NewDeviceTable(lua_State* L, const luaL_Reg* functions, std::initializer_li
   }
   lua_pushcclosure(L, Guarded<DeviceIndex>, 1);
   lua_setfield(L, -2, "__index");
+  lua_pushliteral(L, "locked");
+  lua_setfield(L, -2, "__metatable");
   lua_setmetatable(L, -2);
 }
 

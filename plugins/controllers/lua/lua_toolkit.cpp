@@ -251,23 +251,33 @@ int BehaviorReport(lua_State* L) {
   return 1;
 }
 
+// Metamethods are reachable from scripts (b.__gc): they check what they are given.
 int BehaviorGc(lua_State* L) {
-  auto* box = static_cast<BehaviorBox*>(lua_touserdata(L, 1));
+  auto* box = static_cast<BehaviorBox*>(Context::Of(L).TestUserdata(L, 1, Context::Meta::kBehavior));
+  if (!box) return 0;
   delete box->behavior;
   box->behavior = nullptr;
   return 0;
 }
 
 int BehaviorToString(lua_State* L) {
-  auto* box = static_cast<BehaviorBox*>(lua_touserdata(L, 1));
+  auto* box = static_cast<BehaviorBox*>(Context::Of(L).CheckUserdata(L, 1, Context::Meta::kBehavior, "behavior"));
   lua_pushfstring(L, "behavior %s", box->behavior ? box->behavior->Name().c_str() : "(failed)");
   return 1;
 }
 
 // ---- fsm{...} ----
 
+// The machine in its userdata; `alive` turns false when finalised (__gc may be called by hand).
+struct FsmBox {
+  FSM machine;
+  bool alive = true;
+};
+
 FSM& CheckFsm(lua_State* L, int index) {
-  return *static_cast<FSM*>(Context::Of(L).CheckUserdata(L, index, Context::Meta::kFsm, "fsm"));
+  auto* box = static_cast<FsmBox*>(Context::Of(L).CheckUserdata(L, index, Context::Meta::kFsm, "fsm"));
+  if (!box->alive) luaL_error(L, "this fsm was finalised");
+  return box->machine;
 }
 
 // The state a machine method acts on: argument `index`, or the robot's state. Leaves its handle
@@ -322,7 +332,7 @@ int NewFsm(lua_State* L) {
   const std::string name = lua_isnil(L, -1) ? "fsm" : luaL_checkstring(L, -1);
   lua_pop(L, 1);
 
-  FSM& machine = *new (lua_newuserdatauv(L, sizeof(FSM), 1)) FSM(name);
+  FSM& machine = (new (lua_newuserdatauv(L, sizeof(FsmBox), 1)) FsmBox{FSM(name)})->machine;
   luaL_setmetatable(L, kFsmMeta);
   const int self = lua_gettop(L);
   lua_createtable(L, 0, 3);  // the machine's Lua side: actions, guards, names (by state id)
@@ -570,11 +580,15 @@ int FsmStates(lua_State* L) {
   return 1;
 }
 int FsmGc(lua_State* L) {
-  static_cast<FSM*>(lua_touserdata(L, 1))->~FSM();
+  auto* box = static_cast<FsmBox*>(Context::Of(L).TestUserdata(L, 1, Context::Meta::kFsm));
+  if (box && box->alive) {
+    box->machine.~FSM();
+    box->alive = false;
+  }
   return 0;
 }
 int FsmToString(lua_State* L) {
-  FSM& m = *static_cast<FSM*>(lua_touserdata(L, 1));
+  const FSM& m = CheckFsm(L, 1);
   lua_pushfstring(L, "fsm %s (in %s)", m.Name().c_str(), m.GetStateName().c_str());
   return 1;
 }
@@ -619,9 +633,15 @@ int NormalizeAngle(lua_State* L) {
   return 1;
 }
 
+struct FilterBox {
+  behaviors::FilterVector filter;
+  bool alive = true;
+};
+
 behaviors::FilterVector& CheckFilter(lua_State* L, int index) {
-  return *static_cast<behaviors::FilterVector*>(
-      Context::Of(L).CheckUserdata(L, index, Context::Meta::kFilter, "filter_vector"));
+  auto* box = static_cast<FilterBox*>(Context::Of(L).CheckUserdata(L, index, Context::Meta::kFilter, "filter_vector"));
+  if (!box->alive) luaL_error(L, "this filter_vector was finalised");
+  return box->filter;
 }
 // utility.filter_vector(alpha, window) -> a FilterVector: f:filter(x, y) -> x, y
 int NewFilter(lua_State* L) {
@@ -629,8 +649,8 @@ int NewFilter(lua_State* L) {
   const lua_Integer window = luaL_checkinteger(L, 2);
   luaL_argcheck(L, window >= 1 && window <= 100000, 2, "the window is in [1, 100000] ticks");
   luaL_argcheck(L, alpha >= 0 && alpha <= 1, 1, "alpha is in [0, 1]");
-  new (lua_newuserdatauv(L, sizeof(behaviors::FilterVector), 0))
-      behaviors::FilterVector(alpha, static_cast<std::size_t>(window));
+  new (lua_newuserdatauv(L, sizeof(FilterBox), 0))
+      FilterBox{behaviors::FilterVector(alpha, static_cast<std::size_t>(window))};
   luaL_setmetatable(L, kFilterMeta);
   return 1;
 }
@@ -655,7 +675,11 @@ int FilterSetWindow(lua_State* L) {
   return 0;
 }
 int FilterGc(lua_State* L) {
-  static_cast<behaviors::FilterVector*>(lua_touserdata(L, 1))->~FilterVector();
+  auto* box = static_cast<FilterBox*>(Context::Of(L).TestUserdata(L, 1, Context::Meta::kFilter));
+  if (box && box->alive) {
+    box->filter.~FilterVector();
+    box->alive = false;
+  }
   return 0;
 }
 
@@ -688,11 +712,14 @@ int BehaviorNames(lua_State* L) {
 
 void NewMetatable(lua_State* L, const char* name, Context::Meta meta, const luaL_Reg* methods, lua_CFunction gc,
                   lua_CFunction to_string) {
+  // Methods in the metatable itself, as the robot states' (see NewStateMetatable).
   luaL_newmetatable(L, name);
   Context::Of(L).RegisterMetatable(meta, -1);
-  lua_newtable(L);
   luaL_setfuncs(L, methods, 0);
+  lua_pushvalue(L, -1);
   lua_setfield(L, -2, "__index");
+  lua_pushliteral(L, "locked");
+  lua_setfield(L, -2, "__metatable");
   if (gc) {
     lua_pushcfunction(L, gc);
     lua_setfield(L, -2, "__gc");
@@ -734,7 +761,7 @@ void InstallToolkit(Context& context, const ConfigNode& params, const std::strin
                                               {"parameters", Guarded<BehaviorParameters>},
                                               {"report", Guarded<BehaviorReport>},
                                               {nullptr, nullptr}};
-  NewMetatable(L, kBehaviorMeta, Context::Meta::kBehavior, kBehaviorMethods, BehaviorGc, BehaviorToString);
+  NewMetatable(L, kBehaviorMeta, Context::Meta::kBehavior, kBehaviorMethods, BehaviorGc, Guarded<BehaviorToString>);
   static const luaL_Reg kFsmMethods[] = {{"input", Guarded<FsmInput>},
                                          {"try_input", Guarded<FsmTryInput>},
                                          {"step", Guarded<FsmStep>},
@@ -744,7 +771,7 @@ void InstallToolkit(Context& context, const ConfigNode& params, const std::strin
                                          {"name", Guarded<FsmName>},
                                          {"states", Guarded<FsmStates>},
                                          {nullptr, nullptr}};
-  NewMetatable(L, kFsmMeta, Context::Meta::kFsm, kFsmMethods, FsmGc, FsmToString);
+  NewMetatable(L, kFsmMeta, Context::Meta::kFsm, kFsmMethods, FsmGc, Guarded<FsmToString>);
   static const luaL_Reg kFilterMethods[] = {{"filter", Guarded<FilterFilter>},
                                             {"reset", Guarded<FilterReset>},
                                             {"set_alpha", Guarded<FilterSetAlpha>},

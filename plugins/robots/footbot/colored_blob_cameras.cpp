@@ -55,6 +55,26 @@ class BlobCamera {
   bool Hidden(const math::Vector3& camera, const sim::LEDMedium::LED& led) const {
     return check_occlusions_ && space_->SegmentBlocked(camera, led.position_m, Self(), Self());
   }
+  // The same test against the bodies gathered once per tick around the camera (every segment
+  // to an LED within `reach` on the ground lies in that disc): cheaper when many LEDs are near.
+  void GatherOccluders(const math::Vector3& camera, double reach) {
+    occluders_.clear();
+    if (!check_occlusions_) return;
+    space_->GatherNear(camera.head<2>(), reach, occluders_);
+    std::size_t n = 0;
+    for (std::uint32_t c : occluders_)
+      if (space_->Body(c).entity != Self()) occluders_[n++] = c;
+    occluders_.resize(n);
+  }
+  bool HiddenByOccluders(const math::Vector3& camera, const sim::LEDMedium::LED& led) const {
+    const math::Vector3 d = led.position_m - camera;
+    const double length = d.norm();
+    if (length < 1e-12) return false;
+    const math::Vector3 u = d / length;
+    for (std::uint32_t c : occluders_)
+      if (sim::Space::RayHits3D(space_->Body(c), camera, u) < length - 1e-9) return true;
+    return false;
+  }
   // The LED as a blob in the robot's frame.
   ColoredBlob Blob(const sim::LEDMedium::LED& led) {
     const sim::BodyPart& b = robot_->body;
@@ -74,6 +94,7 @@ class BlobCamera {
   bool check_occlusions_ = true;
   double noise_std_dev_ = 0.0;
   RandomStream random_;
+  std::vector<std::uint32_t> occluders_;
 };
 
 class OmnidirectionalCamera final : public CCI_ColoredBlobOmnidirectionalCameraSensor,
@@ -91,8 +112,9 @@ class OmnidirectionalCamera final : public CCI_ColoredBlobOmnidirectionalCameraS
     if (!enabled_) return;
     const math::Vector3 camera = CameraPosition();
     const std::uint32_t self = Self();
+    GatherOccluders(camera, range_);
     medium_->ForEachNear(camera.head<2>(), range_, [&](const sim::LEDMedium::LED& led) {
-      if (led.entity == self || led.position_m.z() >= camera.z() || Hidden(camera, led)) return;
+      if (led.entity == self || led.position_m.z() >= camera.z() || HiddenByOccluders(camera, led)) return;
       blobs_.push_back(Blob(led));
     });
   }

@@ -81,9 +81,10 @@ Color MainColor(const sim::Entity& e) {
   return best;
 }
 
-// The angle of a device's joint: what the encoder reads, else what the controller commands
-// (when that is a position), else 0.
+// The turret's angle: its part's state, else what the encoder reads, else what the controller
+// commands (when that is a position), else 0.
 double TurretAngle(const RobotDevices& d) {
+  if (d.turret_part) return d.turret_part->rotation.Value();
   if (d.turret_encoder) return d.turret_encoder->GetRotation().Value();
   if (d.turret && d.turret->GetMode() == CCI_FootBotTurretActuator::Mode::kPositionControl)
     return d.turret->GetRotation().Value();
@@ -131,14 +132,17 @@ void DrawFootBot(SceneBuilder& b, const sim::Entity& e, const RobotDevices& d) {
     aperture = d.gripper->GetAperture().Value();
     gripping = d.gripper->IsLocked();
   }
+  if (d.grip_link) gripping = d.grip_link->gripped != nullptr;
   const Rgba jaw_color = gripping ? kGripLink : Rgba{58, 58, 66};
   b.Box(t, {0.094 * k, 0, 0.1 * kz}, {0.04 * k, 0.016 * k, 0.014 * kz}, {58, 58, 66});
   for (double side : {-1.0, 1.0}) {
     const Frame jaw = t.Then({0.114 * k, side * 0.006 * k, 0}, side * 0.5 * aperture);
     b.Box(jaw, {0.011 * k, 0, 0.1 * kz}, {0.022 * k, 0.005 * k, 0.012 * kz}, jaw_color);
   }
-  if (gripping) b.GripLink(e, t.origin + t.rotation * Vector3(0.13 * k, 0, 0.1 * kz));
+  if (gripping) b.GripLink(e, t.origin + t.rotation * Vector3(0.13 * k, 0, 0.1 * kz), d.grip_link);
   b.Leds(e, f, 0.011 * k);
+  // The beacon on top, when lit.
+  if (d.beacon && d.beacon->color != Color::Black()) b.Led(f, d.beacon->offset_m, 0.016 * k, d.beacon->color);
 }
 
 // The hand-bot, from its body's size when its parts are not known here:
@@ -155,14 +159,16 @@ void DrawHandBot(SceneBuilder& b, const sim::Entity& e, const RobotDevices& d) {
                            : Vector3(2 * shape.radius, 2 * shape.radius, shape.height);
   const double sx = size.x() > 0 ? size.x() : 0.2, sy = size.y() > 0 ? size.y() : 0.2;
   const double sz = size.z() > 0 ? size.z() : 0.25;
-  // Body and head.
+  // Body (with its gripping ring, when it has one) and head.
   if (shape.kind == sim::Shape::Kind::kCylinder)
-    b.Cylinder(f, {0, 0, 0}, 0.5 * sx, 0.55 * sz, {120, 142, 172});
+    b.Cylinder(f, {0, 0, 0}, 0.5 * sx, 0.7 * sz, {120, 142, 172});
   else
-    b.Box(f, {-0.1 * sx, 0, 0.275 * sz}, {0.8 * sx, sy, 0.55 * sz}, {120, 142, 172});
+    b.Box(f, {-0.1 * sx, 0, 0.35 * sz}, {0.8 * sx, sy, 0.7 * sz}, {120, 142, 172});
+  if (const auto* ring = d.gripping_ring)
+    b.Cylinder(f, {0, 0, ring->z_bottom_m}, ring->radius_m + 0.004, ring->z_top_m - ring->z_bottom_m, {70, 76, 92});
   const double head = d.arms ? d.arms->GetHeadRotation().Value() : 0.0;
   const Frame h = f.Then({0.05 * sx, 0, 0}, head);
-  b.Box(h, {0, 0, 0.7 * sz}, {0.35 * sx, 0.45 * sy, 0.3 * sz}, {84, 96, 128});
+  b.Box(h, {0, 0, 0.82 * sz}, {0.35 * sx, 0.45 * sy, 0.3 * sz}, {84, 96, 128});
   // Arms from the head's front corners, each at its aperture, with a gripper at the end.
   const double left = d.arms ? d.arms->GetLeftAperture().Value() : 0.35;
   const double right = d.arms ? d.arms->GetRightAperture().Value() : 0.35;
@@ -170,7 +176,7 @@ void DrawHandBot(SceneBuilder& b, const sim::Entity& e, const RobotDevices& d) {
   for (int side : {1, -1}) {
     const double aperture = side > 0 ? left : right;
     const Frame arm = h.Then({0.15 * sx, side * 0.2 * sy, 0}, side * aperture);
-    b.Box(arm, {0.5 * arm_length, 0, 0.7 * sz}, {arm_length, 0.08 * sy, 0.08 * sz}, {200, 204, 214});
+    b.Box(arm, {0.5 * arm_length, 0, 0.8 * sz}, {arm_length, 0.08 * sy, 0.08 * sz}, {200, 204, 214});
     double jaws = kPi / 4;
     if (d.hand_grippers) {
       const auto which = side > 0 ? CCI_HandBotGrippersActuator::Side::kLeft : CCI_HandBotGrippersActuator::Side::kRight;
@@ -178,20 +184,25 @@ void DrawHandBot(SceneBuilder& b, const sim::Entity& e, const RobotDevices& d) {
     }
     for (int jaw_side : {-1, 1}) {
       const Frame jaw = arm.Then({arm_length, 0, 0}, jaw_side * 0.5 * jaws);
-      b.Box(jaw, {0.06 * sx, 0, 0.7 * sz}, {0.12 * sx, 0.03 * sy, 0.06 * sz}, {50, 50, 58});
+      b.Box(jaw, {0.06 * sx, 0, 0.8 * sz}, {0.12 * sx, 0.03 * sy, 0.06 * sz}, {50, 50, 58});
     }
   }
   b.Leds(e, f, 0.012);
-  // The rope while climbing: lifted off the floor, or winding / launching.
-  bool climbing = e.body.position.z() > b.FloorZ() + 0.01;
-  if (d.rope) {
-    const auto command = d.rope->GetCommand();
-    climbing = climbing || command == CCI_HandBotRopeLauncherActuator::Command::kWind ||
-               command == CCI_HandBotRopeLauncherActuator::Command::kLaunch;
-  }
-  if (climbing) {
-    const Vector3 top = f.origin + f.rotation * Vector3(0.05 * sx, 0, 0.85 * sz);
-    b.WorldLine(top, {top.x(), top.y(), b.CeilingZ()}, {150, 110, 60, 255}, 2.0f);
+  // The rope: from the launcher on top up to its magnet on the ceiling while the tether holds;
+  // without a tether part, while the robot is off the floor or winding.
+  const Vector3 top = f.origin + f.rotation * Vector3(0, 0, sz);
+  const Rgba rope = {150, 110, 60, 255};
+  if (d.tether) {
+    if (d.tether->attached)
+      b.WorldLine(top, {d.tether->anchor_m.x(), d.tether->anchor_m.y(), b.CeilingZ()}, rope, 2.0f);
+  } else {
+    bool climbing = e.body.position.z() > b.FloorZ() + 0.01;
+    if (d.rope) {
+      const auto command = d.rope->GetCommand();
+      climbing = climbing || command == CCI_HandBotRopeLauncherActuator::Command::kWind ||
+                 command == CCI_HandBotRopeLauncherActuator::Command::kLaunch;
+    }
+    if (climbing) b.WorldLine(top, {top.x(), top.y(), b.CeilingZ()}, rope, 2.0f);
   }
 }
 
@@ -268,6 +279,8 @@ void DrawLight(SceneBuilder& b, const sim::Entity& e, const RobotDevices&) {
   b.Sphere(f, center, 0.14, ToRgba(color, 34), Shading::kHalo);
 }
 
+void DrawNothing(SceneBuilder&, const sim::Entity&, const RobotDevices&) {}
+
 // Anything else: its body shape, in grey, with its LEDs.
 void DrawGeneric(SceneBuilder& b, const sim::Entity& e, const RobotDevices&) {
   const Frame f = SceneBuilder::BodyFrame(e);
@@ -287,12 +300,17 @@ struct DrawEntry {
 constexpr DrawEntry kDrawTable[] = {
     {"foot-bot", DrawFootBot, false}, {"hand-bot", DrawHandBot, true}, {"eye-bot", DrawEyeBot, true},
     {"box", DrawBox, false},          {"wall", DrawBox, false},        {"cylinder", DrawCylinder, false},
-    {"light", DrawLight, false},
+    {"light", DrawLight, false},      {"floor", DrawNothing, false},  // the floor is drawn from its part
 };
 
 // The devices that change how a robot looks, from its sensors' and actuators' interfaces.
 RobotDevices FindDevices(const sim::Entity& e) {
   RobotDevices d;
+  d.turret_part = e.FindPart<sim::TurretPart>();
+  d.grip_link = e.FindPart<sim::GripperLinkPart>();
+  d.tether = e.FindPart<sim::TetherPart>();
+  d.beacon = e.FindPart<sim::BeaconPart>();
+  d.gripping_ring = e.FindPart<sim::GrippingRingPart>();
   if (!e.controllable) return d;
   for (const auto& s : e.controllable->sensors) {
     CCI_Sensor* i = &s->Interface();
@@ -385,7 +403,7 @@ void SceneBuilder::Prepare() {
   devices_.resize(entities.size());
   for (std::size_t i = 0; i < entities.size(); ++i) {
     const DrawFunction f = FindDrawFunction(entities[i]->Type());
-    draw_[i] = f ? f : DrawGeneric;
+    draw_[i] = f ? f : entities[i]->body.solid ? DrawGeneric : DrawNothing;
     devices_[i] = FindDevices(*entities[i]);
   }
 }
@@ -395,17 +413,46 @@ math::Vector3 SceneBuilder::SceneCenter() const { return simulation_.GetSpace().
 double SceneBuilder::SceneRadius() const { return 0.5 * simulation_.GetSpace().ArenaSize().norm() + 0.5; }
 
 void SceneBuilder::BuildFloor(Scene& scene) {
-  // A plain floor is one cell. (A floor entity with a colour pattern will fill the cells
-  // here by sampling its colour at each cell's centre.)
   const auto& space = simulation_.GetSpace();
   Floor& floor = scene.floor;
   const math::Vector2 lo = space.ArenaMin(), hi = space.ArenaMax();
   floor.min = {static_cast<float>(lo.x()), static_cast<float>(lo.y())};
   floor.max = {static_cast<float>(hi.x()), static_cast<float>(hi.y())};
   floor.z = static_cast<float>(floor_z_);
-  floor.columns = floor.rows = 1;
-  floor.rgb = {style_.floor.r, style_.floor.g, style_.floor.b};
-  floor.version = ++floor_version_;
+  const sim::FloorPart* part = space.Floor();
+  if (!part) {
+    // A plain floor: one cell of the floor colour, set once.
+    if (floor.rgb.empty()) {
+      floor.columns = floor.rows = 1;
+      floor.rgb = {style_.floor.r, style_.floor.g, style_.floor.b};
+      floor.version = ++floor_version_;
+    }
+    return;
+  }
+  // The <floor> entity's colour function, sampled at the centre of cells of about a centimetre
+  // (at most kMaxFloorCells a side), once per tick: loop functions may change it between ticks.
+  constexpr int kMaxFloorCells = 512;
+  if (floor_tick_ == simulation_.Tick() && !floor.rgb.empty()) return;
+  floor_tick_ = simulation_.Tick();
+  const math::Vector2 size = hi - lo;
+  const int columns = std::clamp(static_cast<int>(std::ceil(size.x() * 100)), 1, kMaxFloorCells);
+  const int rows = std::clamp(static_cast<int>(std::ceil(size.y() * 100)), 1, kMaxFloorCells);
+  floor_cells_.resize(static_cast<std::size_t>(columns) * rows * 3);
+  std::size_t i = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const math::Vector2 at(lo.x() + (c + 0.5) * size.x() / columns, lo.y() + (r + 0.5) * size.y() / rows);
+      const Color color = part->ColorAt(at);
+      floor_cells_[i++] = color.r;
+      floor_cells_[i++] = color.g;
+      floor_cells_[i++] = color.b;
+    }
+  if (columns != floor.columns || rows != floor.rows || floor_cells_ != floor.rgb) {
+    floor.columns = columns;
+    floor.rows = rows;
+    floor.rgb.swap(floor_cells_);
+    floor.version = ++floor_version_;
+  }
 }
 
 void SceneBuilder::BuildWorld(const CameraView& view, const History& history, Scene& scene) {
@@ -413,7 +460,7 @@ void SceneBuilder::BuildWorld(const CameraView& view, const History& history, Sc
   scene_ = &scene;
   scene.ClearFrame();
   scene.background = ToRgba(style_.background);
-  if (scene.floor.rgb.empty()) BuildFloor(scene);
+  BuildFloor(scene);
   // Towards the light: above, a little to the right and behind the default camera.
   scene.light_direction = {0.3f, -0.5f, 1.0f};
   const auto& entities = simulation_.GetSpace().Entities();
@@ -586,7 +633,15 @@ void SceneBuilder::Leds(const sim::Entity& entity, const Frame& frame, double ra
   for (const auto& led : entity.leds->leds) Led(frame, led.offset, radius, led.color);
 }
 
-void SceneBuilder::GripLink(const sim::Entity& holder, const Vector3& tip) {
+void SceneBuilder::GripLink(const sim::Entity& holder, const Vector3& tip, const sim::GripperLinkPart* link) {
+  if (link) {
+    if (link->gripped) {
+      const Vector3& p = link->gripped->body.position;
+      WorldLine(tip, {p.x(), p.y(), tip.z()}, kGripLink, 3.0f);
+    }
+    return;
+  }
+  // Without a link part: the nearest other body to the gripper's tip.
   const auto& space = simulation_.GetSpace();
   near_.clear();
   space.GatherNear(tip.head<2>(), 0.05, near_);

@@ -46,8 +46,15 @@ struct Style {
   Color background = {62, 66, 76};
 };
 
-// The devices of a robot that change how it looks, found once (nullptr when it has none).
+// What changes how an entity looks, found once (nullptr when it has none): the core's shared
+// parts (the state itself), and the devices' CCI interfaces (commands and readings, for what
+// no shared part holds).
 struct RobotDevices {
+  const sim::TurretPart* turret_part = nullptr;
+  const sim::GripperLinkPart* grip_link = nullptr;
+  const sim::TetherPart* tether = nullptr;
+  const sim::BeaconPart* beacon = nullptr;
+  const sim::GrippingRingPart* gripping_ring = nullptr;
   const CCI_FootBotTurretActuator* turret = nullptr;
   const CCI_FootBotTurretEncoderSensor* turret_encoder = nullptr;
   const CCI_FootBotGripperActuator* gripper = nullptr;
@@ -61,7 +68,8 @@ struct RobotDevices {
 };
 
 class SceneBuilder;
-// Draws one entity's solids (and lines) into the scene.
+// Draws one entity's solids (and lines) into the scene. Types whose bodies are not solid and
+// that the table does not know (a floor...) are not drawn.
 using DrawFunction = void (*)(SceneBuilder& builder, const sim::Entity& entity, const RobotDevices& devices);
 
 // The drawing function of an entity type, nullptr if the table has none.
@@ -120,8 +128,9 @@ class SceneBuilder {
   void Led(const Frame& frame, const math::Vector3& center, double radius, const Color& color);
   // The LEDs of an entity's LED ring part, if it has one.
   void Leds(const sim::Entity& entity, const Frame& frame, double radius);
-  // A link drawn between a gripper at `tip` and the body it holds (the nearest other body).
-  void GripLink(const sim::Entity& holder, const math::Vector3& tip);
+  // A link drawn between a gripper at `tip` and the body it holds: the link part's, else the
+  // nearest other body.
+  void GripLink(const sim::Entity& holder, const math::Vector3& tip, const sim::GripperLinkPart* link);
 
   // How much of an entity the camera can show: bodies a few pixels wide are drawn with
   // coarse meshes, and ones smaller still as a few solids in their main colours.
@@ -150,6 +159,8 @@ class SceneBuilder {
   std::vector<std::uint32_t> near_;  // reusable query buffer
   double floor_z_ = 0, ceiling_z_ = 1;
   std::uint64_t floor_version_ = 0;
+  std::uint64_t floor_tick_ = ~std::uint64_t{0};  // when the floor was last sampled
+  std::vector<std::uint8_t> floor_cells_;         // scratch for sampling
 };
 
 // The colour of an FSM state's tag: stable across runs (a hash of the name into a palette).

@@ -136,3 +136,21 @@ TEST_CASE("ceiling camera: a body between the camera and the LED hides it") {
   s->Step();
   CHECK(SensorOf<CCI_ColoredBlobPerspectiveCameraSensor>(*s, "fb0").GetBlobs().empty());
 }
+
+TEST_CASE("lights can be distributed like any entity: a field of LEDs on the ceiling") {
+  Experiment e;
+  e.arena_attributes = R"(size="4,4,3" center="0,0,1.5")";
+  e.controllers = "<controllers>" +
+                  WheelsConfig("c", 0, 0, "", R"(<colored_blob_perspective_camera enabled="true" field_of_view="160"/>)") +
+                  "</controllers>";
+  e.arena = FootBot("fb0", "0,0,0", 0, "c") +
+            R"(<distribute><position method="uniform" min="-1,-1,2.5" max="1,1,2.5"/><orientation method="constant" values="0,0,0"/>
+<entity quantity="5"><light id="led" color="green" intensity="0"/></entity></distribute>)";
+  e.extra = R"(<media><led id="leds"/></media>)";
+  auto s = Load(e.Text());
+  s->Step();
+  // All within 2.212 tan 80 deg = 12.5 m of the vertical's foot.
+  const auto& blobs = SensorOf<CCI_ColoredBlobPerspectiveCameraSensor>(*s, "fb0").GetBlobs();
+  CHECK(blobs.size() == 5);
+  for (const auto& b : blobs) CHECK(b.color == Color::Green());
+}

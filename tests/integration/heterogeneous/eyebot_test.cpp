@@ -112,7 +112,7 @@ TEST_CASE("a foot-bot drives under a hovering eye-bot and does not sense it") {
   no_warnings.Check();
 }
 
-TEST_CASE("eye-bot sensors: attitude; distance scanner; pan-tilt camera") {
+TEST_CASE("eye-bot sensors: attitude and distance scanner and pan-tilt camera") {
   const std::string arena = R"(<eye-bot id="eb0"><body position="0,0,0"/><controller config="ec"/></eye-bot>
 <box id="wall" size="0.1,4,2"><body position="1.55,0,0"/></box>
 <foot-bot id="fb0"><body position="-1,0,0"/><controller config="lit"/></foot-bot>)";

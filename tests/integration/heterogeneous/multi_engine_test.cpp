@@ -143,7 +143,7 @@ TEST_CASE("foot-bots of kinematics2d gripping an ode hand-bot carry it: the comp
   no_warnings.Check();
 }
 
-TEST_CASE("experiments/heterogeneous.xml: eye-bots mark the trail; foot-bots follow it; the hand-bot climbs") {
+TEST_CASE("experiments/heterogeneous.xml: eye-bots mark the trail and foot-bots follow it and the hand-bot climbs") {
   NoWarnings no_warnings;
   auto doc = ConfigDocument::LoadFile(std::string(SWARMANOID_SOURCE_DIR) + "/experiments/heterogeneous.xml");
   const auto out = std::filesystem::temp_directory_path() / ("swarmanoid_heterogeneous_" + std::to_string(getpid()));

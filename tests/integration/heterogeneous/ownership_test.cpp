@@ -56,7 +56,7 @@ TEST_CASE("engines own entities by type or id pattern or region") {
   no_warnings.Check();
 }
 
-TEST_CASE("an id pattern matches with '*' and '?'") {
+TEST_CASE("an id pattern matches with a star and a question mark") {
   Experiment e;
   e.arena = R"(<foot-bot id="fb_a1"><body position="-1,0,0"/><controller config="wc"/></foot-bot>
 <foot-bot id="fb_b12"><body position="1,0,0"/><controller config="wc"/></foot-bot>)";
@@ -97,7 +97,7 @@ TEST_CASE("an engine selecting what it cannot move is an error") {
   CHECK_THAT(msg, ContainsSubstring("engine 'k2d' (<kinematics2d> on line 15) selects 'b0' (box) but cannot move it"));
 }
 
-TEST_CASE("a selection is checked: unknown type; no criterion; bad region") {
+TEST_CASE("a selection is checked: unknown type and no criterion and bad region") {
   std::string msg = LoadError(TwoBodies("<ode id=\"o\"><entities/></ode>").Text());
   CHECK_THAT(msg, ContainsSubstring("expected at least one of type"));
   msg = LoadError(TwoBodies("<ode id=\"o\"><entities type=\"footbot\"/></ode>").Text());

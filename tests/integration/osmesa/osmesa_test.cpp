@@ -145,6 +145,48 @@ TEST_CASE("osmesa: a red-lit foot-bot shows red LED pixels where it stands") {
   }
 }
 
+TEST_CASE("osmesa: the <floor> entity's pattern is drawn where it lies") {
+  RequirePlugin();
+  const std::string dir = TempDir("floor_pattern");
+  // A white floor with a black square of 0.6 m at (1, 1); the camera above the square's centre.
+  const std::string floor = R"(<floor id="floor" source="pattern" color="white">
+<rectangle center="1,1" size="0.6,0.6" color="black"/></floor>)";
+  RunFor(Scene("width=\"160\" height=\"120\" period=\"1\" directory=\"" + dir + "\"", TopCamera(1, 1, 1.0), "red", 0,
+               floor),
+         0);
+  const Image image = ReadPng(Frame(dir, 0));
+  const Pixel black = {0, 0, 0}, white = {255, 255, 255};
+  CHECK(image.At(80, 60) == black);
+  // The square's edge, 0.3 m from its centre, where the projection puts it (cells of ~1 cm).
+  double edge, y;
+  Project(1, 1, 1.0, 40, 160, 120, 1.3, 1, 0, &edge, &y);
+  CHECK(image.At(static_cast<int>(edge) - 2, 60) == black);
+  CHECK(image.At(static_cast<int>(edge) + 2, 60) == white);
+  CHECK(image.At(2, 2) == white);
+  CHECK(image.Count(kFloor) == 0);  // the floor entity replaces floor_color
+}
+
+TEST_CASE("osmesa: a light is a glowing sphere in its colour") {
+  RequirePlugin();
+  const std::string dir = TempDir("light");
+  const std::string light = R"(<light id="lamp" color="magenta"><body position="1,-1,0.5"/></light>)";
+  RunFor(Scene("width=\"160\" height=\"120\" period=\"1\" directory=\"" + dir + "\"", TopCamera(1, -1, 1.5), "red", 0,
+               light),
+         0);
+  const Image image = ReadPng(Frame(dir, 0));
+  double cx, cy;
+  const int n = image.Count({255, 0, 255}, &cx, &cy);
+  // The core (radius 0.04 m) 1 m below the camera: about pi (0.04 f)^2 pixels, centred.
+  CHECK(std::abs(cx - 80) < 1.5);
+  CHECK(std::abs(cy - 60) < 1.5);
+  const double f = 60 / std::tan(20 * 3.14159265358979323846 / 180);
+  CHECK(n > 0.6 * 3.14159 * std::pow(0.04 * f, 2));
+  // The halo brightens the floor around it, and fades out.
+  const Pixel near = image.At(80 + static_cast<int>(0.07 * f), 60);
+  CHECK(near != kFloor);
+  CHECK(image.At(5, 5) == kFloor);
+}
+
 TEST_CASE("osmesa: a wall's pixels are where the wall is") {
   RequirePlugin();
   const std::string dir = TempDir("wall");
