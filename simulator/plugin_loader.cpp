@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "common/logging/log.h"
 #include "common/utility/errors.h"
 
 #ifndef SWARMANOID_BUILD_PLUGIN_DIR
@@ -36,8 +35,10 @@ std::string Canonical(const std::string& path) {
 PluginLoader::PluginLoader(PluginRegistry& registry) : registry_(registry) {}
 
 PluginLoader::~PluginLoader() {
+  // The libraries stay loaded until the process ends: an exception thrown by a plugin may still
+  // be on its way to a handler (its type's code in the library), and a plugin's static objects
+  // may outlive the simulation. Only the registry's factories are dropped.
   registry_.Clear();
-  for (auto it = handles_.rbegin(); it != handles_.rend(); ++it) dlclose(*it);
 }
 
 std::vector<std::string> PluginLoader::SearchDirs(const std::string& xml_dir) const {
@@ -73,15 +74,7 @@ void PluginLoader::LoadCorePlugins() {
       found.push_back(p.string());
     }
   }
-  // A broken core plugin (half-built, wrong ABI) must not stop experiments that do not use it:
-  // warn, skip it, and let a missing name be reported where the experiment asks for it.
-  for (const auto& path : found) {
-    try {
-      Load(path, "");
-    } catch (const InputError& e) {
-      LogWarning() << "skipping a core plugin: " << e.what();
-    }
-  }
+  for (const auto& path : found) Load(path, "");
 }
 
 std::string PluginLoader::Load(const std::string& name, const std::string& xml_dir) {

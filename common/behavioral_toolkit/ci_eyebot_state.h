@@ -15,7 +15,6 @@
 #include "common/control_interface/ci_eyebot_flight_actuator.h"
 #include "common/control_interface/ci_eyebot_pan_tilt_camera.h"
 #include "common/control_interface/ci_eyebot_rgb_light_actuator.h"
-#include "common/control_interface/ci_positioning_sensor.h"
 #include "common/control_interface/ci_range_and_bearing_sensor.h"
 
 namespace swarmanoid {
@@ -34,7 +33,6 @@ class CCI_EyeBotState : public CCI_RobotState {
     kPanTiltCameraSensor,       // eyebot_pan_tilt_camera
     kDistanceScanner,           // eyebot_distance_scanner
     kRangeAndBearingSensor,     // range_and_bearing
-    kPositioning,               // positioning (ground truth pose)
     // actuators
     kFlight,                    // eyebot_flight
     kCeilingAttachment,         // eyebot_ceiling_attachment
@@ -81,7 +79,6 @@ class CCI_EyeBotState : public CCI_RobotState {
   PanTilt GetCameraPanTilt() const;
   const ScannerReadings& GetDistanceScannerReadings() const;
   const Packets& GetRangeAndBearingPackets() const;
-  const CCI_PositioningSensor::Reading& GetPositioning() const;
 
   // Desires.
   void SetFlightTarget(const FlightTarget& target);
@@ -116,7 +113,6 @@ class CCI_EyeBotState : public CCI_RobotState {
     CCI_EyeBotPanTiltCameraSensor* camera_sensor = nullptr;
     CCI_EyeBotDistanceScannerSensor* scanner = nullptr;
     CCI_RangeAndBearingSensor* rab_sensor = nullptr;
-    CCI_PositioningSensor* positioning = nullptr;
     CCI_EyeBotFlightActuator* flight = nullptr;
     CCI_EyeBotCeilingAttachmentActuator* ceiling = nullptr;
     CCI_EyeBotPanTiltCameraActuator* camera = nullptr;
@@ -134,7 +130,6 @@ class CCI_EyeBotState : public CCI_RobotState {
   PanTilt pan_tilt_{};
   ScannerReadings scanner_readings_;
   Packets packets_;
-  CCI_PositioningSensor::Reading positioning_{};
 
   Desire<FlightTarget> flight_;
   Desire<bool> attach_;

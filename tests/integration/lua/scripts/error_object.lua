@@ -1,4 +1,0 @@
--- error() with a table.
-function step()
-  error({code = 3})
-end
