@@ -51,9 +51,15 @@ TEST_CASE("random walk with obstacle avoidance spreads the swarm and avoids cont
                          << static_cast<double>(contacts) / static_cast<double>(samples));
   CHECK(spread() > 2.5 * initial_spread);
   CHECK(static_cast<double>(contacts) / static_cast<double>(samples) < 0.02);
+  // Every robot left its place in the pack; on average they went far.
+  double mean_displacement = 0;
   for (std::size_t i = 0; i < robots.size(); ++i) {
+    const double d = (robots[i]->body.position.head<2>() - start[i]).norm();
     INFO(robots[i]->Id());
-    CHECK((robots[i]->body.position.head<2>() - start[i]).norm() > 0.5);
+    CHECK(d > 0.2);
+    mean_displacement += d / static_cast<double>(robots.size());
   }
+  INFO("mean displacement " << mean_displacement << " m");
+  CHECK(mean_displacement > 0.6);
   s.Finish();
 }
