@@ -15,7 +15,21 @@ using namespace swarmanoid;
 using Catch::Matchers::ContainsSubstring;
 using Catch::Matchers::Equals;
 
-// Counts heap allocations while armed: the copy test asserts there are none.
+// Counts heap allocations while armed: the copy test asserts there are none. Not under clang's
+// ThreadSanitizer, whose static runtime defines operator new and delete itself (the link fails
+// with two definitions); the Release and ASan builds keep the check.
+#if defined(__SANITIZE_THREAD__)
+#define SWARMANOID_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define SWARMANOID_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef SWARMANOID_COUNT_ALLOCATIONS
+#define SWARMANOID_COUNT_ALLOCATIONS 1
+#endif
+
+#if SWARMANOID_COUNT_ALLOCATIONS
 namespace {
 thread_local bool g_count_allocations = false;
 thread_local int g_allocations = 0;
@@ -27,6 +41,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 TEST_CASE("foot-bot state: ReadState snapshots every configured sensor", "[footbot_state]") {
   testing::FootBotRig rig;
@@ -249,13 +264,16 @@ TEST_CASE("foot-bot state: copies are independent and allocation-free", "[footbo
   state.ReadState();
   state.SetWheelsVelocity(5, 5);
 
+#if SWARMANOID_COUNT_ALLOCATIONS
   g_allocations = 0;
   g_count_allocations = true;
+#endif
   CCI_FootBotState copy = state;
   copy.SetWheelsVelocity(-7, 7);
   copy.SetLEDColor(4, Color::White());
   copy = state;  // assignment too
   copy.SetWheelsVelocity(-7, 7);
+#if SWARMANOID_COUNT_ALLOCATIONS
   g_count_allocations = false;
   CHECK(g_allocations == 0);
   // The counter does count (so the check above can fail).
@@ -263,6 +281,7 @@ TEST_CASE("foot-bot state: copies are independent and allocation-free", "[footbo
   auto probe = std::make_unique<int>(1);
   g_count_allocations = false;
   CHECK(g_allocations == 1);
+#endif
   static_assert(std::is_trivially_copyable_v<CCI_FootBotState::Blobs>);
 
   // Nothing of the copy leaks into the original...
