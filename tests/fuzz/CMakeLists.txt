@@ -26,7 +26,9 @@ foreach(target IN LISTS fuzz_targets)
     target_compile_definitions(${target} PRIVATE SWARMANOID_LIBFUZZER=1)
   endif()
 
-  # The seeds the corpus starts from, and the inputs that once crashed.
+  # The seeds the corpus starts from, and the inputs that once crashed. The Lua host's seeds are
+  # symbolic links to the scripts of user/controllers/ and tests/integration/lua/scripts/, so
+  # that the corpus follows the scripts as they change.
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})

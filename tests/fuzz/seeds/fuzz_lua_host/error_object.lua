@@ -1,4 +1,1 @@
--- error() with a table.
-function step()
-  error({code = 3})
-end
+../../../integration/lua/scripts/error_object.lua

@@ -1,4 +1,1 @@
--- An error raised by init() on line 3.
-function init()
-  error("the parameter 'speed' is missing")
-end
+../../../integration/lua/scripts/init_error.lua

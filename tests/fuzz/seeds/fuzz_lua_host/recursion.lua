@@ -1,5 +1,1 @@
--- Unbounded recursion: Lua's own stack limit stops it.
-local function deeper(n) return 1 + deeper(n + 1) end
-function step()
-  deeper(1)
-end
+../../../integration/lua/scripts/recursion.lua

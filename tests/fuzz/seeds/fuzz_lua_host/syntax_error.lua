@@ -1,5 +1,1 @@
--- A syntax error on line 4.
-function step()
-  local x = 1
-  x = = 2
-end
+../../../integration/lua/scripts/syntax_error.lua
