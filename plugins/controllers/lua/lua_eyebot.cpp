@@ -77,18 +77,7 @@ int LightSet(lua_State* L) {
   S(L).SetLightColor(CheckColor(L, 1));
   return 0;
 }
-int RabSend(lua_State* L) {
-  CCI_EyeBotState& s = S(L);
-  if (lua_istable(L, 1)) {
-    s.SetRangeAndBearingData(CheckPayload(L, 1));
-    return 0;
-  }
-  const std::size_t i = CheckIndex(L, 1, kRangeAndBearingPayloadSize);
-  const lua_Integer v = luaL_checkinteger(L, 2);
-  luaL_argcheck(L, v >= 0 && v <= 255, 2, "a byte is in [0, 255]");
-  s.SetRangeAndBearingByte(i, static_cast<std::uint8_t>(v));
-  return 0;
-}
+int RabSend(lua_State* L) { return SendRangeAndBearing(L, S(L)); }
 
 }  // namespace
 
@@ -108,20 +97,7 @@ int ReadEyeBotField(lua_State* L, Context& context, int id) {
     }
     case kPan: lua_pushnumber(L, s.GetCameraPanTilt().pan.Value()); break;
     case kTilt: lua_pushnumber(L, s.GetCameraPanTilt().tilt.Value()); break;
-    case kScannerReadings: {
-      const auto& readings = s.GetDistanceScannerReadings();
-      lua_createtable(L, static_cast<int>(readings.size()), 0);
-      lua_Integer i = 0;
-      for (const auto& r : readings) {
-        lua_createtable(L, 0, 2);
-        lua_pushnumber(L, r.angle.Value());
-        lua_setfield(L, -2, "angle");
-        lua_pushnumber(L, r.distance_m);
-        lua_setfield(L, -2, "distance");
-        lua_rawseti(L, -2, ++i);
-      }
-      break;
-    }
+    case kScannerReadings: PushScannerReadings(L, s.GetDistanceScannerReadings()); break;
     case kReceived: {
       const auto& p = s.GetRangeAndBearingPackets();
       PushPackets(L, p.begin(), p.size());

@@ -79,20 +79,6 @@ void PushGround(lua_State* L, int id, const TReadings& readings) {
   lua_settop(L, array);
 }
 
-template <typename TReadings>
-void PushScanner(lua_State* L, const TReadings& readings) {
-  lua_createtable(L, static_cast<int>(readings.size()), 0);
-  lua_Integer i = 0;
-  for (const auto& r : readings) {
-    lua_createtable(L, 0, 2);
-    lua_pushnumber(L, r.angle.Value());
-    lua_setfield(L, -2, "angle");
-    lua_pushnumber(L, r.distance_m);
-    lua_setfield(L, -2, "distance");
-    lua_rawseti(L, -2, ++i);
-  }
-}
-
 // ---- Device functions (on the current state) ----
 
 int WheelsSetVelocity(lua_State* L) {
@@ -129,18 +115,7 @@ int CeilingDisable(lua_State* L) {
   return 0;
 }
 // rab.send({bytes}) or rab.send(i, byte): what this robot broadcasts from now on.
-int RabSend(lua_State* L) {
-  CCI_FootBotState& s = S(L);
-  if (lua_istable(L, 1)) {
-    s.SetRangeAndBearingData(CheckPayload(L, 1));
-    return 0;
-  }
-  const std::size_t i = CheckIndex(L, 1, kRangeAndBearingPayloadSize);
-  const lua_Integer v = luaL_checkinteger(L, 2);
-  luaL_argcheck(L, v >= 0 && v <= 255, 2, "a byte is in [0, 255]");
-  s.SetRangeAndBearingByte(i, static_cast<std::uint8_t>(v));
-  return 0;
-}
+int RabSend(lua_State* L) { return SendRangeAndBearing(L, S(L)); }
 int ScannerSetRPM(lua_State* L) {
   S(L).SetDistanceScannerRPM(CheckFinite(L, 1));
   return 0;
@@ -263,8 +238,8 @@ int ReadFootBotField(lua_State* L, Context& context, int id) {
       PushPackets(L, p.begin(), p.size());
       break;
     }
-    case kScannerShort: PushScanner(L, s.GetDistanceScannerShortRange()); break;
-    case kScannerLong: PushScanner(L, s.GetDistanceScannerLongRange()); break;
+    case kScannerShort: PushScannerReadings(L, s.GetDistanceScannerShortRange()); break;
+    case kScannerLong: PushScannerReadings(L, s.GetDistanceScannerLongRange()); break;
     case kGripperAperture: lua_pushnumber(L, s.GetGripperReading().aperture.Value()); break;
     case kGripping: lua_pushboolean(L, s.GetGripperReading().gripping); break;
     case kGripped: lua_pushboolean(L, s.GetGripperReading().gripped); break;

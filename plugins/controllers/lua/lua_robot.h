@@ -87,4 +87,33 @@ std::size_t CheckIndex(lua_State* L, int arg, std::size_t count);
 // A finite number argument.
 double CheckFinite(lua_State* L, int arg);
 
+// rab.send({bytes}) or rab.send(i, byte) on `state` (any robot state with a range-and-bearing
+// actuator): what the robot broadcasts from now on.
+template <typename TState>
+int SendRangeAndBearing(lua_State* L, TState& state) {
+  if (lua_istable(L, 1)) {
+    state.SetRangeAndBearingData(CheckPayload(L, 1));
+    return 0;
+  }
+  const std::size_t i = CheckIndex(L, 1, kRangeAndBearingPayloadSize);
+  const lua_Integer v = luaL_checkinteger(L, 2);
+  luaL_argcheck(L, v >= 0 && v <= 255, 2, "a byte is in [0, 255]");
+  state.SetRangeAndBearingByte(i, static_cast<std::uint8_t>(v));
+  return 0;
+}
+// Pushes distance-scanner readings as an array of {angle = rad, distance = m}.
+template <typename TReadings>
+void PushScannerReadings(lua_State* L, const TReadings& readings) {
+  lua_createtable(L, static_cast<int>(readings.size()), 0);
+  lua_Integer i = 0;
+  for (const auto& r : readings) {
+    lua_createtable(L, 0, 2);
+    lua_pushnumber(L, r.angle.Value());
+    lua_setfield(L, -2, "angle");
+    lua_pushnumber(L, r.distance_m);
+    lua_setfield(L, -2, "distance");
+    lua_rawseti(L, -2, ++i);
+  }
+}
+
 }  // namespace swarmanoid::lua
