@@ -17,7 +17,7 @@
 
 #include "common/control_interface/ci_eyebot_pan_tilt_camera.h"
 #include "plugins/robots/eyebot/eyebot_entity.h"
-#include "simulator/media/led_medium.h"
+#include "simulator/media/blob_camera.h"
 #include "simulator/plugin_kinds.h"
 #include "simulator/simulation.h"
 
@@ -44,20 +44,15 @@ class PanTiltActuator final : public CCI_EyeBotPanTiltCameraActuator, public sim
   double step_ = 0.3;
 };
 
-class PanTiltSensor final : public CCI_EyeBotPanTiltCameraSensor, public sim::SimulatedSensor {
+class PanTiltSensor final : public CCI_EyeBotPanTiltCameraSensor, public sim::SimulatedSensor, sim::BlobCamera {
  public:
   void Attach(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml) override {
-    robot_ = &robot;
-    space_ = &simulation.GetSpace();
-    medium_ = &sim::LEDMedium::For(simulation, xml);
+    AttachCamera(robot, simulation, xml, "eyebot_pan_tilt_camera");
     camera_ = &RequirePart<CameraPart>(robot, "eyebot_pan_tilt_camera");
     range_ = xml.GetPositive("range", 6.0);
     const double fov = xml.GetInRange<double>("field_of_view", 90.0, 1.0, 179.0);
     cos_half_ = std::cos(0.5 * math::Radians(math::Degrees(fov)).Value());
-    check_occlusions_ = xml.Get<bool>("check_occlusions", true);
-    noise_std_dev_ = xml.GetInRange<double>("noise_std_dev", 0.0, 0.0, 10.0);
     enabled_ = xml.Get<bool>("enabled", false);
-    random_ = simulation.MakeStream(robot.Id() + "/eyebot_pan_tilt_camera");
     blobs_.reserve(32);
   }
 
@@ -70,29 +65,23 @@ class PanTiltSensor final : public CCI_EyeBotPanTiltCameraSensor, public sim::Si
     const math::Vector3 eye = b.position;
     const math::Radians heading = b.yaw + pan_;
     const math::Vector3 axis(tilt_.Sin() * heading.Cos(), tilt_.Sin() * heading.Sin(), -tilt_.Cos());
-    const auto self = static_cast<std::uint32_t>(robot_->Index());
+    const std::uint32_t self = Self();
     medium_->ForEachNear(eye.head<2>(), range_, [&](const sim::LEDMedium::LED& led) {
       if (led.entity == self) return;
       const math::Vector3 d = led.position_m - eye;
       const double dist = d.norm();
       if (d.z() >= 0.0 || dist > range_ || axis.dot(d) < cos_half_ * dist) return;
-      if (check_occlusions_ && space_->SegmentBlocked(eye, led.position_m, self, led.entity)) return;
+      if (Hidden(eye, led, led.entity)) return;
       // Ground-projected, in the eye-bot's frame.
-      blobs_.push_back(sim::LEDMedium::Blob(led, eye, b.cos_yaw, b.sin_yaw, noise_std_dev_, random_));
+      blobs_.push_back(Blob(led, eye, b.cos_yaw, b.sin_yaw));
     });
   }
   void Reset() override { random_.Reset(); }
   CCI_Sensor& Interface() override { return *this; }
 
  private:
-  const sim::Entity* robot_ = nullptr;
-  const sim::Space* space_ = nullptr;
-  const sim::LEDMedium* medium_ = nullptr;
   const CameraPart* camera_ = nullptr;
   double range_ = 6.0, cos_half_ = 0.7;
-  bool check_occlusions_ = true;
-  double noise_std_dev_ = 0.0;
-  RandomStream random_;
 };
 
 }  // namespace

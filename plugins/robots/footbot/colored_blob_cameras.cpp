@@ -32,28 +32,20 @@
 #include "common/control_interface/ci_colored_blob_perspective_camera_sensor.h"
 #include "plugins/robots/footbot/footbot_entity.h"
 #include "simulator/entity.h"
-#include "simulator/media/led_medium.h"
+#include "simulator/media/blob_camera.h"
 #include "simulator/plugin_kinds.h"
 #include "simulator/simulation.h"
 
 namespace swarmanoid::plugins::footbot {
 namespace {
 
-// What both cameras share: where they are, the medium, occlusion and noise.
-class BlobCamera {
+// What both cameras share beyond sim::BlobCamera: where they are, and the occluders gathered once
+// per tick.
+class FootBotBlobCamera : protected sim::BlobCamera {
  protected:
-  void AttachCamera(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml, const char* device) {
-    robot_ = &robot;
-    space_ = &simulation.GetSpace();
-    medium_ = &sim::LEDMedium::For(simulation, xml);
-    check_occlusions_ = xml.Get<bool>("check_occlusions", true);
-    noise_std_dev_ = xml.GetInRange<double>("noise_std_dev", 0.0, 0.0, 10.0);
-    random_ = simulation.MakeStream(robot.Id() + "/" + device);
-  }
   math::Vector3 CameraPosition() const { return robot_->body.position + math::Vector3(0, 0, kCameraHeight); }
-  std::uint32_t Self() const { return static_cast<std::uint32_t>(robot_->Index()); }
   bool Hidden(const math::Vector3& camera, const sim::LEDMedium::LED& led) const {
-    return check_occlusions_ && space_->SegmentBlocked(camera, led.position_m, Self(), Self());
+    return sim::BlobCamera::Hidden(camera, led, Self());
   }
   // The same test against the bodies gathered once per tick around the camera (every segment
   // to an LED within `reach` on the ground lies in that disc): cheaper when many LEDs are near.
@@ -78,21 +70,15 @@ class BlobCamera {
   // The LED as a blob in the robot's frame.
   ColoredBlob Blob(const sim::LEDMedium::LED& led) {
     const sim::BodyPart& b = robot_->body;
-    return sim::LEDMedium::Blob(led, b.position, b.cos_yaw, b.sin_yaw, noise_std_dev_, random_);
+    return sim::BlobCamera::Blob(led, b.position, b.cos_yaw, b.sin_yaw);
   }
 
-  const sim::Entity* robot_ = nullptr;
-  const sim::Space* space_ = nullptr;
-  const sim::LEDMedium* medium_ = nullptr;
-  bool check_occlusions_ = true;
-  double noise_std_dev_ = 0.0;
-  RandomStream random_;
   std::vector<std::uint32_t> occluders_;
 };
 
 class OmnidirectionalCamera final : public CCI_ColoredBlobOmnidirectionalCameraSensor,
                                     public sim::SimulatedSensor,
-                                    BlobCamera {
+                                    FootBotBlobCamera {
  public:
   void Attach(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml) override {
     AttachCamera(robot, simulation, xml, "colored_blob_omnidirectional_camera");
@@ -118,7 +104,7 @@ class OmnidirectionalCamera final : public CCI_ColoredBlobOmnidirectionalCameraS
   double range_ = 1.0;
 };
 
-class CeilingCamera final : public CCI_ColoredBlobPerspectiveCameraSensor, public sim::SimulatedSensor, BlobCamera {
+class CeilingCamera final : public CCI_ColoredBlobPerspectiveCameraSensor, public sim::SimulatedSensor, FootBotBlobCamera {
  public:
   void Attach(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml) override {
     AttachCamera(robot, simulation, xml, "colored_blob_perspective_camera");

@@ -16,27 +16,22 @@
 
 #include "common/control_interface/ci_handbot_head_camera_sensor.h"
 #include "plugins/robots/handbot/handbot_entity.h"
-#include "simulator/media/led_medium.h"
+#include "simulator/media/blob_camera.h"
 #include "simulator/plugin_kinds.h"
 #include "simulator/simulation.h"
 
 namespace swarmanoid::plugins::handbot {
 namespace {
 
-class HeadCamera final : public CCI_HandBotHeadCameraSensor, public sim::SimulatedSensor {
+class HeadCamera final : public CCI_HandBotHeadCameraSensor, public sim::SimulatedSensor, sim::BlobCamera {
  public:
   void Attach(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml) override {
-    robot_ = &robot;
-    space_ = &simulation.GetSpace();
-    medium_ = &sim::LEDMedium::For(simulation, xml);
+    AttachCamera(robot, simulation, xml, "handbot_head_camera");
     joints_ = &RequirePart<JointsPart>(robot, "handbot_head_camera");
     range_ = xml.GetPositive("range", 3.0);
     const double fov = xml.GetInRange<double>("field_of_view", 180.0, 1.0, 360.0);
     cos_half_ = std::cos(0.5 * math::Radians(math::Degrees(fov)).Value());
-    check_occlusions_ = xml.Get<bool>("check_occlusions", true);
-    noise_std_dev_ = xml.GetInRange<double>("noise_std_dev", 0.0, 0.0, 10.0);
     enabled_ = xml.Get<bool>("enabled", false);
-    random_ = simulation.MakeStream(robot.Id() + "/handbot_head_camera");
     blobs_.reserve(32);
   }
 
@@ -47,7 +42,7 @@ class HeadCamera final : public CCI_HandBotHeadCameraSensor, public sim::Simulat
     const math::Vector3 camera = b.position + math::Vector3(0, 0, kHeadHeight);
     const math::Radians head = b.yaw + joints_->head_rotation;
     const double c = head.Cos(), s = head.Sin();
-    const auto self = static_cast<std::uint32_t>(robot_->Index());
+    const std::uint32_t self = Self();
     medium_->ForEachNear(camera.head<2>(), range_, [&](const sim::LEDMedium::LED& led) {
       if (led.entity == self) return;
       const math::Vector3 d = led.position_m - camera;
@@ -55,22 +50,16 @@ class HeadCamera final : public CCI_HandBotHeadCameraSensor, public sim::Simulat
       if (dist > range_ || dist == 0.0) return;
       // The angle from the camera's axis (horizontal, along the head's front).
       if ((c * d.x() + s * d.y()) / dist < cos_half_) return;
-      if (check_occlusions_ && space_->SegmentBlocked(camera, led.position_m, self, led.entity)) return;
-      blobs_.push_back(sim::LEDMedium::Blob(led, b.position, c, s, noise_std_dev_, random_));
+      if (Hidden(camera, led, led.entity)) return;
+      blobs_.push_back(Blob(led, b.position, c, s));
     });
   }
   void Reset() override { random_.Reset(); }
   CCI_Sensor& Interface() override { return *this; }
 
  private:
-  const sim::Entity* robot_ = nullptr;
-  const sim::Space* space_ = nullptr;
-  const sim::LEDMedium* medium_ = nullptr;
   const JointsPart* joints_ = nullptr;
   double range_ = 3.0, cos_half_ = 0.0;
-  bool check_occlusions_ = true;
-  double noise_std_dev_ = 0.0;
-  RandomStream random_;
 };
 
 }  // namespace
