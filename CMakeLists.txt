@@ -56,6 +56,7 @@ include(cmake/swarmanoid.cmake)
 add_subdirectory(common)
 add_subdirectory(simulator)
 add_subdirectory(plugins)
+add_subdirectory(compat)
 add_subdirectory(user)
 add_subdirectory(real_robot)
 

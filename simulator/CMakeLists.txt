@@ -1,6 +1,7 @@
 # simulator/: the core (space, entities, plugin interfaces, loader, tick loop) and the command.
 add_library(swarmanoid_simulator SHARED
   builtin_entities.cpp
+  compat_xml.cpp
   entity.cpp
   experiment_loader.cpp
   geometry.cpp

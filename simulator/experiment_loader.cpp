@@ -763,7 +763,7 @@ class ExperimentLoader {
                   (known.empty() ? std::string() : "; known:" + known),
               "label");
     }
-    lf.CheckAttributes(Concat({"library", "label"}, entry->info.ParameterNames()));
+    if (!entry->info.open_parameters) lf.CheckAttributes(Concat({"library", "label"}, entry->info.ParameterNames()));
     sim_.loop_functions_ = sim_.registry_.Create<LoopFunctions>("loop_functions", label);
     try {
       sim_.loop_functions_->Init(lf, sim_);

@@ -110,7 +110,13 @@ ConfigNode::ConfigNode(const tinyxml2::XMLElement* element, std::shared_ptr<cons
     : element_(element), file_(std::move(file)) {}
 
 std::string ConfigNode::Name() const { return element_ ? element_->Name() : ""; }
-int ConfigNode::Line() const { return element_ ? element_->GetLineNum() : 0; }
+int ConfigNode::Line() const {
+  // An element a translation pass inserted has no line of its own: it reports the line of the
+  // nearest element the file has (its parent's, usually).
+  for (const tinyxml2::XMLNode* n = element_; n != nullptr; n = n->Parent())
+    if (n->GetLineNum() != 0) return n->GetLineNum();
+  return 0;
+}
 
 bool ConfigNode::Has(std::string_view attribute) const {
   return element_ && element_->Attribute(std::string(attribute).c_str()) != nullptr;
@@ -383,6 +389,8 @@ ConfigDocument ConfigDocument::Parse(const std::string& text, const std::string&
 }
 
 ConfigNode ConfigDocument::Root() const { return ConfigNode(doc_->RootElement(), file_); }
+
+tinyxml2::XMLDocument& ConfigDocument::Xml() { return *doc_; }
 
 void ConfigDocument::ApplyOverride(const std::string& assignment) {
   const auto fail = [&](const std::string& why) -> void {

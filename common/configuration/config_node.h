@@ -16,6 +16,7 @@
 namespace tinyxml2 {
 class XMLDocument;
 class XMLElement;
+class XMLNode;
 }  // namespace tinyxml2
 
 namespace swarmanoid {
@@ -115,6 +116,10 @@ class ConfigDocument {
   // optionally with [N] (1-based) or [@attr='value']; the last step is @attribute). Creates the
   // attribute when the element exists; fails when no element matches.
   void ApplyOverride(const std::string& assignment);
+
+  // The parsed document itself, for translation passes that rewrite it before loading (the
+  // ARGoS3 layer's, simulator/compat_xml.h). Elements they insert report their parent's line.
+  tinyxml2::XMLDocument& Xml();
 
  private:
   std::unique_ptr<tinyxml2::XMLDocument> doc_;

@@ -12,6 +12,9 @@
 //       `color`, then the checkerboard (squares of `checkerboard` m; the square at the origin's
 //       upper right has `color`, its neighbours `color2`) if given, then the shapes in order,
 //       each drawn over what is below
+//   <floor id="floor" source="loop_functions"/>
+//       white until the loop functions set the colour function (ARGoS3 loop functions: their
+//       GetFloorColor)
 //
 // Loop functions may replace the colour function: FloorPart::SetColorFunction (space.Floor()).
 #include <cmath>
@@ -158,8 +161,13 @@ class FloorType final : public sim::EntityType {
       only({"color", "checkerboard", "color2"});
       auto pattern = std::make_shared<const Pattern>(LoadPattern(xml));
       floor->SetColorFunction([pattern, in_floor_frame](const math::Vector2& p) { return pattern->At(in_floor_frame(p)); });
+    } else if (source == "loop_functions") {
+      // No colour of its own (white) until the loop functions give one: ARGoS3 loop functions'
+      // GetFloorColor becomes it. pixels_per_meter is ARGoS3's drawing resolution, unused here.
+      only({"pixels_per_meter"});
+      xml.CheckChildren({"body"});
     } else {
-      xml.Fail("expected source color, image or pattern, found \"" + source + "\"", "source");
+      xml.Fail("expected source color, image, pattern or loop_functions, found \"" + source + "\"", "source");
     }
     e.AddPart(std::move(floor));
   }
@@ -176,7 +184,7 @@ SWARMANOID_REGISTER_ENTITY(swarmanoid::plugins::entities::FloorType,
                             .long_description = "source=\"pattern\" takes <rectangle center size color/> and <circle "
                                                 "center radius color/> children drawn in order; no body.",
                             .author = "swarmanoid",
-                            .parameters = {{"source", "string", "color", "", "color, image or pattern"},
+                            .parameters = {{"source", "string", "color", "", "color, image, pattern or loop_functions"},
                                            {"color", "color", "white", "", "the floor's colour (background of image and pattern)"},
                                            {"path", "string", "", "", "image: PNG file, relative to the experiment file"},
                                            {"pixels_per_meter", "double", "100", "1/m", "image: resolution"},

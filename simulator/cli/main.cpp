@@ -18,6 +18,7 @@
 
 #include "common/logging/log.h"
 #include "simulator/cli/batch.h"
+#include "simulator/compat_xml.h"
 #include "simulator/experiment_loader.h"
 #include "simulator/simulation.h"
 
@@ -60,7 +61,10 @@ commands:
       --seed N, --threads N, --set PATH=VALUE, --quiet   as for run
 )";
 // (the batch command's lines come from batch.cpp, between the two halves)
-constexpr const char* kHelpTail = R"(  query [KIND|NAME]      list installed plugins (all, one kind, or one plugin in detail);
+constexpr const char* kHelpTail = R"(  argos3 -c FILE [options]
+                         ARGoS3's command line: run an ARGoS3 experiment file (as run FILE;
+                         -z and -n are accepted, -l/-e redirect output, -q NAME queries)
+  query [KIND|NAME]      list installed plugins (all, one kind, or one plugin in detail);
                          kinds: controller sensor actuator physics_engine entity
                                 loop_functions visualization
   --help                 this text
@@ -143,11 +147,21 @@ int Run(const std::vector<std::string>& args) {
   try {
   ConfigDocument doc = ConfigDocument::LoadFile(file);
   for (const auto& o : overrides) doc.ApplyOverride(o);
+  // An ARGoS3 file is translated first (notices on stderr); --set paths name its own elements.
+  const sim::Argos3Translation argos3 = sim::TranslateArgos3AndNotify(doc, !quiet);
   sim::Simulation simulation;
   simulation.Load(doc, options);
-  if (simulation.MaxTicks() == 0 && !simulation.GetLoopFunctions())
-    throw InputError(file + ": the experiment has length 0 and no loop functions to stop it; set "
-                     "<experiment length> or pass --ticks");
+  if (simulation.MaxTicks() == 0) {
+    if (argos3.translated) {
+      // As in ARGoS3: length 0 runs until the loop functions say so, or until interrupted.
+      if (!quiet)
+        LogInfo() << "ARGoS3: " << file << ": length 0: the run goes on until "
+                  << (simulation.GetLoopFunctions() ? "the loop functions end it, " : "") << "--ticks N or Ctrl-C";
+    } else if (!simulation.GetLoopFunctions()) {
+      throw InputError(file + ": the experiment has length 0 and no loop functions to stop it; set "
+                       "<experiment length> or pass --ticks");
+    }
+  }
 
   const bool progress = !quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
@@ -159,8 +173,11 @@ int Run(const std::vector<std::string>& args) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last > std::chrono::seconds(1)) {
           last = now;
-          std::fprintf(stderr, "\r  tick %llu / %llu", static_cast<unsigned long long>(simulation.Tick()),
-                       static_cast<unsigned long long>(simulation.MaxTicks()));
+          if (simulation.MaxTicks() == 0)
+            std::fprintf(stderr, "\r  tick %llu", static_cast<unsigned long long>(simulation.Tick()));
+          else
+            std::fprintf(stderr, "\r  tick %llu / %llu", static_cast<unsigned long long>(simulation.Tick()),
+                         static_cast<unsigned long long>(simulation.MaxTicks()));
         }
       }
     }
@@ -384,6 +401,7 @@ int Render(const std::vector<std::string>& args) {
 
   ConfigDocument doc = ConfigDocument::LoadFile(file);
   for (const auto& o : overrides) doc.ApplyOverride(o);
+  sim::TranslateArgos3AndNotify(doc, !quiet);
   PrepareRenderDocument(doc, request);
   // Run exactly to the tick asked for, whatever the experiment's length (0 ticks: the frame is
   // drawn at load).
@@ -397,6 +415,49 @@ int Render(const std::vector<std::string>& args) {
     std::printf("swarmanoid: tick %llu of %s rendered to %s\n", static_cast<unsigned long long>(simulation.Tick()),
                 file.c_str(), std::filesystem::absolute(request.out).string().c_str());
   return 0;
+}
+
+// --- argos3 ---------------------------------------------------------------------------------
+// ARGoS3's command line, for scripts that call `argos3 -c FILE`: the experiment runs as with
+// `swarmanoid run FILE` (headless); swarmanoid's run options may follow.
+int Query(const std::vector<std::string>& args);
+
+int Argos3(const std::vector<std::string>& args) {
+  std::vector<std::string> run;
+  std::string file;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-c" || a == "--config-file") {
+      if (!file.empty()) throw UsageError("more than one experiment file given");
+      file = value();
+    } else if (a == "-z" || a == "--no-visualization" || a == "-n" || a == "--no-color") {
+      // Headless and uncoloured already.
+    } else if (a == "-l" || a == "--log-file" || a == "-e" || a == "--logerr-file") {
+      const std::string path = value();
+      std::FILE* stream = (a == "-l" || a == "--log-file") ? stdout : stderr;
+      if (!std::freopen(path.c_str(), "w", stream)) throw InputError("cannot write " + a + " " + path + ": " + std::strerror(errno));
+    } else if (a == "-q" || a == "--query") {
+      const std::string what = value();
+      return Query(what == "all" ? std::vector<std::string>{} : std::vector<std::string>{what});
+    } else if (a == "-h" || a == "--help") {
+      std::printf("usage: argos3 -c FILE [-z] [-n] [-l LOG] [-e LOGERR] [swarmanoid run options]\n"
+                  "       argos3 -q all|NAME\n"
+                  "Runs an ARGoS3 experiment file headless with swarmanoid (as swarmanoid run FILE).\n");
+      return 0;
+    } else if (a == "-v" || a == "--version") {
+      std::printf("argos3 (swarmanoid %s, ARGoS3 compatibility)\n", SWARMANOID_VERSION);
+      return 0;
+    } else {
+      run.push_back(a);
+    }
+  }
+  if (file.empty()) throw UsageError("argos3 needs -c FILE (the experiment file)");
+  run.insert(run.begin(), file);
+  return Run(run);
 }
 
 void PrintEntry(const PluginInfo& info, bool detail) {
@@ -497,6 +558,7 @@ int main(int argc, char** argv) {
     if (command == "batch") return cli::Batch(rest);
     if (command == "query") return Query(rest);
     if (command == "render") return Render(rest);
+    if (command == "argos3") return Argos3(rest);
     throw UsageError("unknown command '" + command + "' (see swarmanoid --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "swarmanoid: %s\n", e.what());

@@ -1,0 +1,43 @@
+// libswarmanoid_argos3: the core plugin of the ARGoS3 layer. It registers the <argos3_robot>
+// actuator (compat/argos3/robot_link.h) and loads the layer (libargos3core_simulator) at
+// start, so that ARGoS3 libraries find it loaded.
+#include "compat/argos3/robot_link.h"
+#include "simulator/entity.h"
+#include "simulator/plugin_kinds.h"
+
+namespace argos::compat {
+namespace {
+
+class RobotLinkActuator final : public CRobotLink, public swarmanoid::sim::SimulatedActuator {
+ public:
+  void Attach(swarmanoid::sim::Entity& robot, swarmanoid::sim::Simulation& simulation,
+              const swarmanoid::ConfigNode& xml) override {
+    robot_ = &robot;
+    simulation_ = &simulation;
+    rab_data_size_ = xml.GetInRange<unsigned>("rab_data_size", 10u, 1u, 10u);
+    beacon_ = robot.FindPart<swarmanoid::sim::BeaconPart>();
+    has_beacon_ = beacon_ != nullptr && robot.Type() == "foot-bot";
+    if (has_beacon_) beacon_->offset_m = swarmanoid::math::Vector3(0, 0, kArgosBeaconElevation);
+  }
+  void Update() override {
+    if (has_beacon_) beacon_->color = beacon_color_;
+  }
+  void Reset() override { CRobotLink::Reset(); }
+  swarmanoid::CCI_Actuator& Interface() override { return *this; }
+
+ private:
+  swarmanoid::sim::BeaconPart* beacon_ = nullptr;
+};
+
+}  // namespace
+}  // namespace argos::compat
+
+SWARMANOID_REGISTER_ACTUATOR(argos::compat::RobotLinkActuator,
+                             {.name = "argos3_robot:default",
+                              .short_description = "The ARGoS3 layer's link to the robot (added to ARGoS3 controllers)",
+                              .long_description = "The translation of an ARGoS3 file adds it to every ARGoS3 controller: "
+                                                  "the controller's adapter finds its robot through it, and the foot-bot's "
+                                                  "ARGoS3 LED 12 drives the beacon, at ARGoS3's height (0.174 m).",
+                              .author = "swarmanoid",
+                              .parameters = {{"rab_data_size", "unsigned", "10", "bytes",
+                                              "the range-and-bearing payload the ARGoS3 controller sees (1 to 10)"}}})
