@@ -118,8 +118,8 @@ CEntity* CSession::WrapperOf(const sw::sim::Entity& entity) const {
 }
 
 ControllerAdapter* CSession::AdapterOf(const sw::sim::Entity& robot) {
-  if (!robot.controllable || !robot.controllable->controller) return nullptr;
-  return dynamic_cast<ControllerAdapter*>(robot.controllable->controller.get());
+  if (!robot.controllable || !robot.controllable->host) return nullptr;
+  return dynamic_cast<ControllerAdapter*>(&robot.controllable->Controller());
 }
 
 bool CSession::MoveTo(sw::sim::Entity& e, const CVector3& position, const CQuaternion& orientation, bool check_only,

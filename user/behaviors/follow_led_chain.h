@@ -40,6 +40,8 @@ class FollowLEDChain : public PrefixedBehavior {
   void SetThreshold(double threshold_m) { threshold_m_ = threshold_m; }
   double Threshold() const { return threshold_m_; }  // metres
   Link CurrentLink() const { return static_cast<Link>(GetStateID()); }
+  // link ("white", "green", "cyan"), state_id.
+  void Report(BehaviorReport& report) const override;
   GoToLED& LinkBehavior(std::size_t i) { return *links_.at(i); }
 
  private:

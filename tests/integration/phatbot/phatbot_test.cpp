@@ -40,7 +40,7 @@ Outcome RunExperiment(const std::string& file, std::uint64_t seed) {
   sim::RunOptions options;
   options.seed = seed;
   sim::Simulation s;
-  s.Load(doc, options);
+  s.Load(doc, WithTestOutputs(options));
   while (!s.IsFinished()) s.Step();
   Outcome o;
   o.results = s.GetLoopFunctions()->Results();
@@ -165,7 +165,7 @@ TEST_CASE("phat-bot: in the corridor, the thesis's colours: left robot white, ri
       sim::RunOptions options;
       options.seed = seed;
       sim::Simulation s;
-      s.Load(doc, options);
+      s.Load(doc, WithTestOutputs(options));
       const std::size_t left = RobotIndex(s, "fb_left"), back = RobotIndex(s, "fb_back"), right = RobotIndex(s, "fb_right");
       const auto& robots = s.GetSpace().Robots();
       int avoid_ticks[3] = {0, 0, 0}, relay_ticks = 0;
@@ -211,7 +211,7 @@ TEST_CASE("phat-bot: the compound moves at its foot-bots' speed, not diluted by 
   auto doc = ConfigDocument::LoadFile("experiments/phatbot_push.xml");
   doc.ApplyOverride("loop_functions/@states_file=" + TempPath("speed.csv").string());
   sim::Simulation s;
-  s.Load(doc);
+  s.Load(doc, WithTestOutputs({}));
   const sim::Entity& hb = *s.GetSpace().Find("hb0");
   double x40 = 0, x70 = 0;
   for (int t = 1; t <= 70; ++t) {
@@ -236,7 +236,7 @@ TEST_CASE("phat-bot: pushing, the hand-bot's cue fires whenever a gripper passes
     sim::RunOptions options;
     options.seed = seed;
     sim::Simulation s;
-    s.Load(doc, options);
+    s.Load(doc, WithTestOutputs(options));
     const sim::Entity& handbot = *s.GetSpace().Find("hb0");
     const std::size_t h = RobotIndex(s, "hb0");
     // Is a box (wall or obstacle) within 0.09 m of a gripper's rim along one of the rays the cue
@@ -360,7 +360,7 @@ TEST_CASE("phat-bot loop functions: a wrong hand-bot id is an error naming the a
   doc.ApplyOverride("loop_functions/@handbot=fb0");
   sim::Simulation s;
   try {
-    s.Load(doc);
+    s.Load(doc, WithTestOutputs({}));
     FAIL("expected loading to fail");
   } catch (const InputError& e) {
     CHECK_THAT(std::string(e.what()), ContainsSubstring("handbot") && ContainsSubstring("expected the id of a hand-bot") &&
