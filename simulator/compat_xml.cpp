@@ -392,9 +392,10 @@ class Translator {
         Notice(e, "", ode ? "ARGoS3's 2D dynamics engine runs on swarmanoid's ode (3D rigid bodies): " + why
                           : "ARGoS3's 2D dynamics engine runs on swarmanoid's kinematics2d (2D kinematics: a robot "
                             "that would overlap a body does not move that tick; nothing is pushed)");
-        e->SetName(ode ? "ode" : "kinematics2d");
+        // (the notices name the file's own element: dropped before the rename)
         for (const char* a : {"iterations", "elasticity", "damping"})
           Drop(e, a, "an ARGoS3 dynamics2d solver setting; the engine here has its own");
+        e->SetName(ode ? "ode" : "kinematics2d");
         XMLElement* boundaries = e->FirstChildElement("boundaries");
         if (boundaries) {
           Boundaries(e, boundaries, ground);

@@ -34,6 +34,20 @@ endif()
 # Fuzz targets and their replays (after plugins/: they need SWARMANOID_TEST_PLUGIN_DIR).
 add_subdirectory(fuzz)
 
+# A small ARGoS3 project (tests/argos3), built with its own CMakeLists.txt against the ARGoS3
+# layer: find_package(ARGoS) finds the layer's package in the build tree. It goes into
+# <build>/tests/argos3/build, the folder its experiment files name their libraries in.
+if(TARGET argos3core_simulator)
+  set(ARGoS_DIR ${CMAKE_BINARY_DIR}/lib/cmake/ARGoS)
+  # As its own build would: each library in its folder's build directory.
+  set(_library_output ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+  unset(CMAKE_LIBRARY_OUTPUT_DIRECTORY)
+  add_subdirectory(argos3 ${CMAKE_CURRENT_BINARY_DIR}/argos3/build)
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${_library_output})
+  add_custom_target(swarmanoid_argos3_test_project)
+  add_dependencies(swarmanoid_argos3_test_project test_walker walk_loop_functions swarmanoid_argos3)
+endif()
+
 # Integration tests: the simulator core with real plugin .so files and real experiment files.
 file(GLOB_RECURSE integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/determinism/*.cpp)
@@ -48,6 +62,10 @@ if(integration_sources)
     SWARMANOID_TEST_PLUGIN_DIR="${SWARMANOID_TEST_PLUGIN_DIR}")
   # The tests need every plugin and controller built.
   add_dependencies(integration_tests swarmanoid_all_plugins swarmanoid_test_plugins swarmanoid)
+  if(TARGET swarmanoid_argos3_test_project)
+    add_dependencies(integration_tests swarmanoid_argos3_test_project)
+    target_compile_definitions(integration_tests PRIVATE SWARMANOID_ARGOS3_PROJECT_DIR="${CMAKE_CURRENT_BINARY_DIR}/argos3")
+  endif()
   catch_discover_tests(integration_tests TEST_PREFIX "integration: "
     DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -13,7 +13,11 @@ namespace argos::compat {
 ControllerAdapter::ControllerAdapter(const SRegistration& registration) : registration_(registration) {}
 
 // The ARGoS3 controller goes before the bridges it points to.
-ControllerAdapter::~ControllerAdapter() { controller_.reset(); }
+ControllerAdapter::~ControllerAdapter() {
+  controller_.reset();
+  // (the robot link, an actuator, may be gone already)
+  if (simulation_) ForgetArgosCategory(simulation_);
+}
 
 void ControllerAdapter::Init(const swarmanoid::ConfigNode& params) {
   const swarmanoid::ConfigNode& element = ControllerElement();
@@ -22,8 +26,11 @@ void ControllerAdapter::Init(const swarmanoid::ConfigNode& params) {
                  "<params/>)");
   if (HasActuator("argos3_robot")) link_ = &GetActuator<CRobotLink>("argos3_robot");
   // The random numbers of CRandom's "argos" category come from the experiment's seed.
-  if (link_ && link_->Simulation()) UseArgosCategory(link_->Simulation(), link_->Simulation()->Seed());
-  else if (!CRandom::ExistsCategory("argos")) UseArgosCategory(nullptr, Random().Seed());
+  if (link_ && link_->Simulation()) {
+    simulation_ = link_->Simulation();
+    UseArgosCategory(simulation_, link_->Simulation()->Seed());
+  }
+  if (!simulation_ && !CRandom::ExistsCategory("argos")) UseArgosCategory(nullptr, Random().Seed());
 
   // A bridge for each device of the XML that the layer knows; others are the robot's
   // swarmanoid devices that no ARGoS3 interface reaches.

@@ -41,6 +41,7 @@ class ControllerAdapter final : public swarmanoid::CCI_Controller {
   std::vector<std::unique_ptr<ActuatorBridge>> actuators_;
   TConfigurationNode params_;  // keeps the document's nodes alive for the controller
   CRobotLink* link_ = nullptr;
+  const void* simulation_ = nullptr;  // its robot's simulation (for the "argos" random category)
 };
 
 // The loop functions of swarmanoid that host ARGoS3 loop functions (REGISTER_LOOP_FUNCTIONS).

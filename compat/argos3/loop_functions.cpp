@@ -3,6 +3,11 @@
 #include <argos3/core/simulator/simulator.h>
 
 #include <tinyxml2.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 
 #include "compat/argos3/loop_functions_adapter.h"
 #include "compat/argos3/robot_context.h"
@@ -41,6 +46,40 @@ void CLoopFunctions::RemoveEntity(CEntity& c_entity) {
 }
 
 namespace compat {
+namespace {
+
+// ARGoS3 loop functions open their own files by paths relative to the working folder (the
+// foraging example's <params output="foraging.txt">). Here that folder is the run's output
+// folder while they run, so that what they write lands beside the run's other outputs
+// (docs/reliability.md); the process's own folder is put back after each call.
+class InOutputFolder {
+ public:
+  explicit InOutputFolder(swarmanoid::sim::Simulation& simulation) {
+    const std::string& dir = simulation.Outputs().Dir();
+    if (dir.empty()) return;
+    std::error_code ec;
+    previous_ = std::filesystem::current_path(ec);
+    if (ec || std::filesystem::equivalent(previous_, dir, ec)) return;
+    std::filesystem::create_directories(dir, ec);
+    if (::chdir(dir.c_str()) != 0)
+      throw swarmanoid::InputError("the ARGoS3 loop functions run in the output folder " + dir +
+                                   ", which cannot be entered: " + std::strerror(errno));
+    changed_ = true;
+  }
+  ~InOutputFolder() {
+    if (changed_ && ::chdir(previous_.c_str()) != 0) {
+      // The folder the run started in went away: nothing relies on it after the load.
+    }
+  }
+  InOutputFolder(const InOutputFolder&) = delete;
+  InOutputFolder& operator=(const InOutputFolder&) = delete;
+
+ private:
+  std::filesystem::path previous_;
+  bool changed_ = false;
+};
+
+}  // namespace
 
 LoopFunctionsAdapter::LoopFunctionsAdapter(const SRegistration& registration) : registration_(registration) {}
 
@@ -73,15 +112,26 @@ void LoopFunctionsAdapter::Init(const swarmanoid::ConfigNode& xml, swarmanoid::s
     });
   }
   node_ = CConfigurationNode::Of(xml.Element(), xml.File());
+  InOutputFolder in_output(simulation);
   loop_functions_->Init(node_);
 }
 
-void LoopFunctionsAdapter::Reset() { loop_functions_->Reset(); }
-void LoopFunctionsAdapter::PreStep() { loop_functions_->PreStep(); }
-void LoopFunctionsAdapter::PostStep() { loop_functions_->PostStep(); }
+void LoopFunctionsAdapter::Reset() {
+  InOutputFolder in_output(*simulation_);
+  loop_functions_->Reset();
+}
+void LoopFunctionsAdapter::PreStep() {
+  InOutputFolder in_output(*simulation_);
+  loop_functions_->PreStep();
+}
+void LoopFunctionsAdapter::PostStep() {
+  InOutputFolder in_output(*simulation_);
+  loop_functions_->PostStep();
+}
 bool LoopFunctionsAdapter::IsExperimentFinished() { return loop_functions_->IsExperimentFinished(); }
 
 void LoopFunctionsAdapter::Destroy() {
+  InOutputFolder in_output(*simulation_);
   loop_functions_->PostExperiment();
   loop_functions_->Destroy();
 }

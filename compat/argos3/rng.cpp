@@ -185,15 +185,25 @@ namespace argos::compat {
 
 // The categories of simulations that ended are kept: their generators may still be pointed to
 // by objects being torn down (a few bytes per simulation).
+namespace {
+// The simulation the "argos" category belongs to (an address: forgotten when that simulation
+// goes, since the next one may be made at the same address).
+const void* g_argos_owner = nullptr;
+}  // namespace
+
 void UseArgosCategory(const void* simulation, std::uint64_t seed) {
   static std::vector<std::unique_ptr<CRandom::CCategory>> ended;
-  static const void* owner = nullptr;
   std::lock_guard lock(g_random_mutex);
   auto& slot = Categories()["argos"];
-  if (slot && owner == simulation) return;
+  if (slot && g_argos_owner == simulation) return;
   if (slot) ended.push_back(std::move(slot));
   slot = std::make_unique<CRandom::CCategory>("argos", seed);
-  owner = simulation;
+  g_argos_owner = simulation;
+}
+
+void ForgetArgosCategory(const void* simulation) {
+  std::lock_guard lock(g_random_mutex);
+  if (g_argos_owner == simulation) g_argos_owner = nullptr;
 }
 
 }  // namespace argos::compat

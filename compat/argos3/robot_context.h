@@ -10,6 +10,8 @@ namespace argos::compat {
 // Makes the random number category "argos" that of `simulation` (seeded with `seed`, its
 // experiment seed): a new simulation gets a fresh category, the same one keeps it.
 void UseArgosCategory(const void* simulation, std::uint64_t seed);
+// `simulation` is going: a later one at the same address gets a fresh category.
+void ForgetArgosCategory(const void* simulation);
 
 class CRobotContext {
  public:

@@ -1,4 +1,5 @@
 #include "compat/argos3/session.h"
+#include "compat/argos3/robot_context.h"
 
 #include <argos3/plugins/robots/e-puck/simulator/epuck_entity.h>
 #include <argos3/plugins/robots/eye-bot/simulator/eyebot_entity.h>
@@ -44,6 +45,7 @@ void CSession::End(const sw::sim::Simulation* simulation) {
   if (it == Sessions().end()) return;
   ended = std::move(it->second);
   Sessions().erase(it);
+  ForgetArgosCategory(simulation);
 }
 
 CSession* CSession::OfEntity(const sw::sim::Entity& entity) {

@@ -1,0 +1,6 @@
+add_library(walk_loop_functions MODULE walk_loop_functions.h walk_loop_functions.cpp)
+target_link_libraries(walk_loop_functions
+  test_walker
+  argos3core_simulator
+  argos3plugin_simulator_entities
+  argos3plugin_simulator_footbot)
