@@ -2,6 +2,7 @@
 add_library(swarmanoid_simulator SHARED
   builtin_entities.cpp
   compat_xml.cpp
+  drawing.cpp
   entity.cpp
   experiment_loader.cpp
   geometry.cpp

@@ -56,6 +56,18 @@ std::vector<std::string> PluginRegistry::Names(const std::string& kind, const st
   return out;
 }
 
+std::vector<std::string> PluginRegistry::Carriers(const PluginInfo& device) const {
+  std::vector<std::string> out = device.robots;
+  const std::string element = device.name.substr(0, device.name.find(':'));
+  for (const auto& [key, e] : entries_) {
+    if (key.kind != "entity") continue;
+    const auto& carried = e.info.devices;
+    if (std::find(carried.begin(), carried.end(), element) == carried.end()) continue;
+    if (std::find(out.begin(), out.end(), key.name) == out.end()) out.push_back(key.name);
+  }
+  return out;
+}
+
 void PluginRegistry::ThrowUnknown(const std::string& kind, const std::string& name) const {
   std::string message = "no " + kind + " named '" + name + "' is registered";
   const auto names = Names(kind);

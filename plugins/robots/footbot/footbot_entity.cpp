@@ -5,6 +5,7 @@
 #include "plugins/robots/footbot/footbot_parts.h"
 
 #include "common/math/angles.h"
+#include "common/robots/footbot/footbot_devices.h"
 #include "simulator/entity.h"
 #include "simulator/plugin_kinds.h"
 
@@ -36,12 +37,15 @@ class FootBotType final : public sim::EntityType {
     ring->z_top_m = kRingTop;
     e.AddPart(std::move(ring));
     e.AddPart(std::make_unique<sim::GripperLinkPart>());
-    auto turret = std::make_unique<sim::TurretPart>();
+    auto turret = std::make_unique<sim::GripperMountPart>();
     turret->max_speed_rad_s = kTurretMaxSpeed;
     e.AddPart(std::move(turret));
-    auto beacon = std::make_unique<sim::BeaconPart>();
+    auto beacon = std::make_unique<sim::SingleLEDPart>();
     beacon->offset_m = math::Vector3(0, 0, kBeaconHeight);
     e.AddPart(std::move(beacon));
+    auto cameras = std::make_unique<sim::CameraMountPart>();
+    cameras->offset_m = math::Vector3(0, 0, kCameraHeight);
+    e.AddPart(std::move(cameras));
     e.AddPart(std::make_unique<GripperStatePart>());
     e.AddPart(std::make_unique<DistanceScannerPart>());
   }
@@ -58,4 +62,5 @@ SWARMANOID_REGISTER_ENTITY(swarmanoid::plugins::footbot::FootBotType,
                                                 "12 LEDs at 0.1 m (also the gripping ring, r 0.085 m, "
                                                 "0.08-0.12 m), maximum wheel speed 30 cm/s, gripper at "
                                                 "0.1 m on a turret, beacon at 0.3 m, cameras at 0.288 m.",
-                            .author = "swarmanoid"})
+                            .author = "swarmanoid",
+                            .devices = swarmanoid::DeviceNames<swarmanoid::FootBotDevices>()})
