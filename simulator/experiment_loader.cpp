@@ -804,7 +804,7 @@ class ExperimentLoader {
                   (known.empty() ? std::string() : "; known:" + known),
               "label");
     }
-    lf.CheckAttributes(Concat({"library", "label"}, entry->info.ParameterNames()));
+    if (!entry->info.open_parameters) lf.CheckAttributes(Concat({"library", "label"}, entry->info.ParameterNames()));
     sim_.SetLoopFunctions(sim_.Registry().Create<LoopFunctions>("loop_functions", label), lf);
   }
 
