@@ -90,10 +90,22 @@ struct ControllablePart {
   ~ControllablePart();
 };
 
-// A part contributed by a plugin (a gripper, a turret, a rope...).
+// A part contributed by a plugin (a gripper, a turret, a rope...). Simulation::Reset returns
+// every entity to its parts as they were when it was added: a part is a plain value, and derives
+// from ValuePart<itself> to say how it is copied and put back. A part that does not (Clone()
+// returns null) makes Reset refuse, naming it.
 class EntityPart {
  public:
   virtual ~EntityPart();
+  virtual std::unique_ptr<EntityPart> Clone() const { return nullptr; }
+  // Back to `saved`, a Clone() of this part (in place: pointers to the part stay valid).
+  virtual void Restore(const EntityPart& saved) { (void)saved; }
+};
+
+template <typename T>
+struct ValuePart : EntityPart {
+  std::unique_ptr<EntityPart> Clone() const override { return std::make_unique<T>(static_cast<const T&>(*this)); }
+  void Restore(const EntityPart& saved) override { static_cast<T&>(*this) = static_cast<const T&>(saved); }
 };
 
 // --- Parts that several plugins share (robots, engines, the space's cross-engine rules). ---
@@ -102,7 +114,7 @@ class EntityPart {
 // A rim that grippers lock onto (the hand-bot's ring at foot-bot gripper height). Seen from
 // above it is the circle of radius `radius_m` around the body's axis; it spans
 // [z_bottom_m, z_top_m] above the body's base.
-struct GrippingRingPart : EntityPart {
+struct GrippingRingPart : ValuePart<GrippingRingPart> {
   ~GrippingRingPart() override;
   double radius_m = 0.0;    // m, from the body's vertical axis
   double z_bottom_m = 0.0;  // m, above the body's base
@@ -114,14 +126,14 @@ struct GrippingRingPart : EntityPart {
 // A link between two entities of one engine is that engine's business (kinematics2d's
 // compound, ode's fixed joint); a link across engines follows the simulation's carry rule
 // (simulation.cpp): the gripped entity follows its holders, never the other way round.
-struct GripperLinkPart : EntityPart {
+struct GripperLinkPart : ValuePart<GripperLinkPart> {
   ~GripperLinkPart() override;
   Entity* gripped = nullptr;  // the entity held, nullptr when the gripper holds nothing
 };
 
 // A vertical tether to the ceiling (the hand-bot's rope). The rope launcher writes it in the
 // act phase; the owning engine hangs the body from (anchor, ceiling) and winds it up or down.
-struct TetherPart : EntityPart {
+struct TetherPart : ValuePart<TetherPart> {
   ~TetherPart() override;
   bool attached = false;                 // the magnet holds on the ceiling
   math::Vector2 anchor_m = {0, 0};       // m, x-y of the magnet on the ceiling
@@ -132,7 +144,7 @@ struct TetherPart : EntityPart {
 
 // A flying body's commands and state (the eye-bot). The flight actuator writes the target in
 // the act phase; the engine (pointmass3d) flies the body there and writes the state back.
-struct FlightPart : EntityPart {
+struct FlightPart : ValuePart<FlightPart> {
   ~FlightPart() override;
   enum class Mode { kPosition, kVelocity };
   // Commands.
@@ -161,7 +173,7 @@ struct FlightPart : EntityPart {
 //                    /  turret \      the body turns under the turret when the turret turns
 //                    \  (body) /      while the gripper holds something
 //                     '-------'
-struct TurretPart : EntityPart {
+struct TurretPart : ValuePart<TurretPart> {
   ~TurretPart() override;
   enum class Mode { kPassive, kPositionControl, kSpeedControl };
   Mode mode = Mode::kPassive;             // passive: turns freely (the body may turn under it)
@@ -174,7 +186,7 @@ struct TurretPart : EntityPart {
 };
 
 // One RGB light on top of a robot (the foot-bot's beacon), seen by cameras from above.
-struct BeaconPart : EntityPart {
+struct BeaconPart : ValuePart<BeaconPart> {
   ~BeaconPart() override;
   math::Vector3 offset_m = {0, 0, 0};  // m, in the body frame from the base's centre
   Color color = Color::Black();        // black = off
@@ -183,7 +195,7 @@ struct BeaconPart : EntityPart {
 // A light source (the <light> entity). Its colour is that of the entity's single LED
 // (leds->leds[0]), so cameras see it through the LED media like any LED; light sensors read
 // its intensity.
-struct LightPart : EntityPart {
+struct LightPart : ValuePart<LightPart> {
   ~LightPart() override;
   double intensity = 1.0;  // relative; 1 = a sensor facing it at its half distance reads 0.5
 };
@@ -191,7 +203,7 @@ struct LightPart : EntityPart {
 // The arena floor's colour (the <floor> entity). Ground sensors ask for the colour under a
 // point; loop functions may replace the function between ticks. It is called from many threads
 // at once in the sense phase: it must not write shared state.
-struct FloorPart : EntityPart {
+struct FloorPart : ValuePart<FloorPart> {
   ~FloorPart() override;
   using ColorFunction = std::function<Color(const math::Vector2& position_m)>;  // arena frame, m
   ColorFunction color_at;
@@ -231,6 +243,7 @@ class Entity {
       if (auto* t = dynamic_cast<T*>(p.get())) return t;
     return nullptr;
   }
+  const std::vector<std::unique_ptr<EntityPart>>& Parts() const { return parts_; }
 
  private:
   std::string id_;

@@ -255,12 +255,7 @@ class ExperimentLoader {
       p.position = body.Get<math::Vector3>("position");
       p.orientation_deg = body.Get<math::Vector3>("orientation", math::Vector3(0, 0, 0));
     }
-    e->body.position = p.position;
-    e->body.position.z() = std::max(e->body.position.z(), floor_z_);
-    const math::Radians yaw(math::Degrees(p.orientation_deg.x()));
-    e->body.SetYaw(yaw);
-    e->body.orientation = math::FromEuler(yaw, math::Radians(math::Degrees(p.orientation_deg.y())),
-                                          math::Radians(math::Degrees(p.orientation_deg.z())));
+    sim_.SetDrawnPose(*e, p.position, p.orientation_deg, true);
 
     if (entity_type->IsRobot()) {
       const ConfigNode controller = xml.RequiredChild("controller");
@@ -289,7 +284,7 @@ class ExperimentLoader {
   // Draws a pose from a <position>/<orientation> generator.
   class Generator {
    public:
-    Generator(const ConfigNode& node, bool is_orientation) : node_(node) {
+    Generator(const ConfigNode& node, bool is_orientation) {
       method_ = node.GetText("method");
       if (method_ == "uniform") {
         node.CheckAttributes({"method", "min", "max"});
@@ -319,7 +314,7 @@ class ExperimentLoader {
                   "method");
       }
     }
-    math::Vector3 Draw(RandomStream& random, std::uint64_t k) {
+    math::Vector3 Draw(RandomStream& random, std::uint64_t k) const {
       math::Vector3 v;
       if (method_ == "uniform") {
         for (int i = 0; i < 3; ++i) v[i] = random.Uniform(min_[i], max_[i]);
@@ -340,7 +335,6 @@ class ExperimentLoader {
     std::uint64_t Capacity() const { return method_ == "grid" ? layout_[0] * layout_[1] * layout_[2] : UINT64_MAX; }
 
    private:
-    ConfigNode node_;
     std::string method_;
     math::Vector3 min_ = {0, 0, 0}, max_ = {0, 0, 0};
     std::uint64_t layout_[3] = {1, 1, 1};
@@ -370,39 +364,33 @@ class ExperimentLoader {
     const ConfigNode& proto = prototypes.front();
     const std::string prefix = proto.GetText("id");
 
-    RandomStream random = sim_.MakeStream("distribute/" + std::to_string(block));
+    // The draws are kept: Simulation::Reset draws the block again with its new seed.
+    Distribution distribution;
+    distribution.stream = "distribute/" + std::to_string(block);
+    distribution.draw = [position, orientation](RandomStream& random, std::uint64_t k, math::Vector3& p,
+                                                math::Vector3& o) {
+      p = position.Draw(random, k);
+      o = orientation.Draw(random, k);
+    };
+    distribution.trials = position.Deterministic() && orientation.Deterministic() ? 1 : max_trials;
+    distribution.xml = d;
+    RandomStream random = sim_.MakeStream(distribution.stream);
     for (std::uint64_t k = 0; k < quantity; ++k) {
       const std::string id = prefix + std::to_string(base + k);
       std::unique_ptr<Entity> entity;
       bool placed = false;
-      const unsigned trials = position.Deterministic() && orientation.Deterministic() ? 1 : max_trials;
       std::string with;
-      for (unsigned t = 0; t < trials && !placed; ++t) {
-        Pose pose{position.Draw(random, k), orientation.Draw(random, k)};
-        if (!entity) {
-          entity = BuildEntity(proto, id, pose);
-        } else {
-          entity->body.position = pose.position;
-          entity->body.position.z() = std::max(pose.position.z(), floor_z_);
-          entity->body.SetYaw(math::Radians(math::Degrees(pose.orientation_deg.x())));
-        }
-        const double r = entity->body.shape.BoundingRadius();
-        const math::Vector2 p = entity->body.position.head<2>();
-        const math::Vector2 lo = sim_.GetSpace().ArenaMin(), hi = sim_.GetSpace().ArenaMax();
-        if (p.x() - r < lo.x() || p.x() + r > hi.x() || p.y() - r < lo.y() || p.y() + r > hi.y()) {
-          with = "the arena's border";
-          continue;
-        }
-        placed = !sim_.GetSpace().ShapeOverlaps(entity->body.shape, p, entity->body.yaw, UINT32_MAX, &with,
-                                            entity->body.position.z());
+      for (unsigned t = 0; t < distribution.trials && !placed; ++t) {
+        Pose pose;
+        distribution.draw(random, k, pose.position, pose.orientation_deg);
+        if (!entity) entity = BuildEntity(proto, id, pose);
+        else sim_.SetDrawnPose(*entity, pose.position, pose.orientation_deg, false);
+        placed = sim_.DrawnPoseFits(*entity, &with);
       }
-      if (!placed)
-        d.Fail("cannot place '" + id + "' (entity " + std::to_string(k + 1) + " of " +
-               std::to_string(quantity) + ") after " + std::to_string(trials) +
-               " trials (last one hit " + with +
-               "): enlarge the area, lower the quantity or raise max_trials");
-      Add(proto, std::move(entity));
+      if (!placed) d.Fail(Simulation::CannotPlaceMessage(id, k, quantity, distribution.trials, with));
+      distribution.entities.push_back(&Add(proto, std::move(entity)));
     }
+    sim_.AddDistribution(std::move(distribution));
   }
 
   // --- <physics_engines> ---------------------------------------------------------------------
@@ -510,7 +498,7 @@ class ExperimentLoader {
       if (ids.count(id)) e.Fail("duplicate engine id '" + id + "'", "id");
       ids[id] = e.Line();
       selectors.push_back(ReadSelectors(e));
-      engines_.push_back(&sim_.AddEngine(sim_.Registry().Create<PhysicsEngine>("physics_engine", e.Name()), id, e));
+      engines_.push_back(&sim_.AddEngine(sim_.FromRegistry<PhysicsEngine>("physics_engine", e.Name()), id, e));
       engine_nodes_.push_back(e);
     }
     if (engines_.empty()) engines.Fail("expected at least one physics engine");
@@ -559,6 +547,32 @@ class ExperimentLoader {
       }
       sim_.AssignEngine(*entity, *engines_[owner]);
     }
+    // Selection by region depends on where an entity starts: Reset asks again.
+    bool by_region = false;
+    for (const auto& list : selectors)
+      for (const Selector& sel : list) by_region = by_region || sel.has_region;
+    if (by_region) {
+      sim_.SetEngineChooser([selectors, &sim = sim_](const Entity& entity) {
+        const auto& engines = sim.Engines();
+        const std::size_t n = engines.size();
+        const std::string who = "'" + entity.Id() + "' (" + entity.Type() + ")";
+        std::size_t owner = n;
+        for (std::size_t k = 0; k < n; ++k)
+          for (const Selector& sel : selectors[k]) {
+            if (!Selects(sel, entity)) continue;
+            if (owner != n && owner != k)
+              throw InputError("with seed " + std::to_string(sim.Seed()) + ", " + who + " starts where engines '" +
+                               engines[owner]->Id() + "' and '" + engines[k]->Id() + "' both select it");
+            owner = k;
+          }
+        for (std::size_t k = 0; k < n && owner == n; ++k)
+          if (selectors[k].empty() && engines[k]->CanOwn(entity)) owner = k;
+        if (owner == n)
+          throw InputError("with seed " + std::to_string(sim.Seed()) + ", " + who +
+                           " starts where no physics engine selects it");
+        return owner;
+      });
+    }
     for (const auto& list : selectors)
       for (const Selector& sel : list)
         if (sel.matched == 0)
@@ -585,7 +599,7 @@ class ExperimentLoader {
       const std::string id = m.GetText("id");
       if (!ValidId(id)) m.Fail("expected an id of letters, digits, '_', '-' or '.', found \"" + id + "\"", "id");
       if (sim_.FindMedium(id)) m.Fail("duplicate medium id '" + id + "'", "id");
-      sim_.AddMedium(sim_.Registry().Create<Medium>("medium", m.Name()), id, m);
+      sim_.AddMedium(sim_.FromRegistry<Medium>("medium", m.Name()), id, m);
     }
   }
 
@@ -613,9 +627,9 @@ class ExperimentLoader {
           }
           try {
             if (sensors)
-              sim_.AddSensor(robot, d.Name(), sim_.Registry().Create<SimulatedSensor>("sensor", entry.info.name), d);
+              sim_.AddSensor(robot, d.Name(), sim_.FromRegistry<SimulatedSensor>("sensor", entry.info.name), d);
             else
-              sim_.AddActuator(robot, d.Name(), sim_.Registry().Create<SimulatedActuator>("actuator", entry.info.name), d);
+              sim_.AddActuator(robot, d.Name(), sim_.FromRegistry<SimulatedActuator>("actuator", entry.info.name), d);
           } catch (const ConfigError&) {
             throw;
           } catch (const InputError& e) {
@@ -654,8 +668,8 @@ class ExperimentLoader {
         }
         continue;
       }
-      sim_.HostController(robot, sim_.Registry().Create<CCI_Controller>("controller", config.node.Name()), label)
-          .Init(config.node);
+      sim_.HostController(robot, sim_.FromRegistry<CCI_Controller>("controller", config.node.Name()), label,
+                          config.node);
     }
   }
 
@@ -700,7 +714,7 @@ class ExperimentLoader {
               "label");
     }
     lf.CheckAttributes(Concat({"library", "label"}, entry->info.ParameterNames()));
-    sim_.SetLoopFunctions(sim_.Registry().Create<LoopFunctions>("loop_functions", label), lf);
+    sim_.SetLoopFunctions(sim_.FromRegistry<LoopFunctions>("loop_functions", label), lf);
   }
 
   void LoadVisualizations(const ConfigNode& vis) {
@@ -710,7 +724,7 @@ class ExperimentLoader {
       if (v.Name() == "none") continue;
       const auto* entry = sim_.Registry().Find("visualization", v.Name());
       v.CheckAttributes(entry->info.ParameterNames());
-      sim_.AddVisualization(sim_.Registry().Create<Visualization>("visualization", v.Name()), v);
+      sim_.AddVisualization(sim_.FromRegistry<Visualization>("visualization", v.Name()), v);
     }
   }
 
@@ -724,9 +738,12 @@ class ExperimentLoader {
     if (vis)
       if (auto first = vis->Child(frame.visualization)) element = *first;
     if (element.Valid()) element.CheckAttributes(entry->info.ParameterNames());
-    auto visualization = sim_.Registry().Create<Visualization>("visualization", frame.visualization);
-    visualization->RequestFrame(frame);
-    sim_.AddVisualization(std::move(visualization), element);
+    Maker<Visualization> make = [&registry = sim_.Registry(), frame] {
+      auto visualization = registry.Create<Visualization>("visualization", frame.visualization);
+      visualization->RequestFrame(frame);
+      return visualization;
+    };
+    sim_.AddVisualization(std::move(make), element);
   }
 
   Simulation& sim_;
@@ -748,8 +765,11 @@ class ExperimentLoader {
 void Simulation::Load(const ConfigDocument& document, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   file_ = document.FileName();
+  // A copy of its own: the elements the plugins are made from must outlive the caller's (Reset
+  // makes the plugins again from them).
+  document_ = std::make_unique<ConfigDocument>(document.Clone());
   loader_.LoadCorePlugins();
-  ExperimentLoader(*this, document, options).Load();
+  ExperimentLoader(*this, *document_, options).Load();
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -1,7 +1,9 @@
 #include "simulator/simulation.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
+#include <typeinfo>
 
 #include "common/control_interface/ci_controller.h"
 #include "common/logging/log.h"
@@ -27,6 +29,53 @@ std::string FormatPosition(const math::Vector3& p) {
 }
 
 }  // namespace
+
+// How every plugin object was made, to make it again at Reset; every entity as it was added.
+struct Simulation::Recipes {
+  template <typename T>
+  struct Made {
+    Maker<T> make;  // empty: given as an object
+    std::string id;
+    ConfigNode xml;
+  };
+  struct Engine : Made<PhysicsEngine> {
+    std::vector<Entity*> owned;  // in AssignEngine's order
+  };
+  struct Device {
+    std::string name;
+    Maker<SimulatedSensor> sensor;  // one of the two
+    Maker<SimulatedActuator> actuator;
+    bool given_as_object = false;
+    ConfigNode xml;
+  };
+  struct Robot {
+    std::vector<Device> devices;  // sensors and actuators, in the order they were added
+    Maker<CCI_Controller> controller;
+    bool hosted = false;
+    std::string label;
+    ConfigNode element;
+  };
+  struct Snapshot {
+    BodyPart body;
+    std::optional<WheelsPart> wheels;
+    std::optional<LEDRingPart> leds;
+    std::vector<std::unique_ptr<EntityPart>> parts;  // Clone()s, null for a part that has none
+  };
+
+  std::vector<Engine> engines;
+  std::vector<Made<Medium>> media;
+  std::vector<Robot> robots;  // by entity index
+  std::optional<Made<LoopFunctions>> loop_functions;
+  std::vector<Made<Visualization>> visualizations;
+  std::vector<Snapshot> entities;  // by entity index
+  std::vector<Distribution> distributions;
+  std::vector<char> distributed;  // by entity index
+
+  Robot& RobotOf(const Entity& e) {
+    if (robots.size() <= e.Index()) robots.resize(e.Index() + 1);
+    return robots[e.Index()];
+  }
+};
 
 void Visualization::RequestFrame(const FrameRequest& request) {
   throw InputError("the " + request.visualization + " visualization draws no frames");
@@ -87,10 +136,33 @@ Entity& Simulation::AddEntity(std::unique_ptr<Entity> entity) {
       space_.ShapeOverlaps(e.body.shape, p, e.body.yaw, UINT32_MAX, &with, e.body.position.z()))
     throw InputError("'" + e.Id() + "' at " + FormatPosition(e.body.position) + " overlaps '" + with +
                      "': move it or the other body");
-  return space_.Add(std::move(entity));
+  Entity& added = space_.Add(std::move(entity));
+  // As added: what Reset puts back.
+  Recipes::Snapshot snapshot;
+  snapshot.body = added.body;
+  if (added.wheels) snapshot.wheels = *added.wheels;
+  if (added.leds) snapshot.leds = *added.leds;
+  for (const auto& part : added.Parts()) snapshot.parts.push_back(part->Clone());
+  recipes_->entities.resize(added.Index() + 1);
+  recipes_->entities[added.Index()] = std::move(snapshot);
+  return added;
 }
 
 PhysicsEngine& Simulation::AddEngine(std::unique_ptr<PhysicsEngine> engine, const std::string& id, const ConfigNode& xml) {
+  PhysicsEngine& added = AddEngineObject(std::move(engine), id, xml);
+  recipes_->engines.push_back({{nullptr, id, xml}, {}});
+  return added;
+}
+
+PhysicsEngine& Simulation::AddEngine(Maker<PhysicsEngine> make, const std::string& id, const ConfigNode& xml) {
+  Require(Stage::kWorld, "AddEngine");
+  PhysicsEngine& added = AddEngineObject(make(), id, xml);
+  recipes_->engines.push_back({{std::move(make), id, xml}, {}});
+  return added;
+}
+
+PhysicsEngine& Simulation::AddEngineObject(std::unique_ptr<PhysicsEngine> engine, const std::string& id,
+                                           const ConfigNode& xml) {
   Require(Stage::kWorld, "AddEngine");
   for (const auto& other : engines_)
     if (other->Id() == id) throw InputError("duplicate engine id '" + id + "'");
@@ -108,9 +180,24 @@ void Simulation::AssignEngine(Entity& entity, PhysicsEngine& engine) {
     throw InputError("engine '" + engine.Id() + "' cannot move '" + entity.Id() + "' (" + entity.Type() + ")");
   entity.engine = &engine;
   engine.AddEntity(entity);
+  for (std::size_t k = 0; k < engines_.size(); ++k)
+    if (engines_[k].get() == &engine) recipes_->engines[k].owned.push_back(&entity);
 }
 
 Medium& Simulation::AddMedium(std::unique_ptr<Medium> medium, const std::string& id, const ConfigNode& xml) {
+  Medium& added = AddMediumObject(std::move(medium), id, xml);
+  recipes_->media.push_back({nullptr, id, xml});
+  return added;
+}
+
+Medium& Simulation::AddMedium(Maker<Medium> make, const std::string& id, const ConfigNode& xml) {
+  Require(Stage::kWorld, "AddMedium");
+  Medium& added = AddMediumObject(make(), id, xml);
+  recipes_->media.push_back({std::move(make), id, xml});
+  return added;
+}
+
+Medium& Simulation::AddMediumObject(std::unique_ptr<Medium> medium, const std::string& id, const ConfigNode& xml) {
   Require(Stage::kWorld, "AddMedium");
   if (FindMedium(id)) throw InputError("duplicate medium id '" + id + "'");
   medium->SetId(id);
@@ -125,13 +212,29 @@ void Simulation::CloseWorld() {
   for (const auto& e : space_.Entities())
     if (e->body.movable && !e->engine)
       throw InputError("'" + e->Id() + "' (" + e->Type() + ") is movable but belongs to no physics engine");
-  space_.BuildIndex();
+  if (!indexed_) space_.BuildIndex();
+  indexed_ = true;
   for (auto& engine : engines_) engine->Setup();
   stage_ = Stage::kRobots;
 }
 
 SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, std::unique_ptr<SimulatedSensor> sensor,
                                        const ConfigNode& xml) {
+  SimulatedSensor& added = AddSensorObject(robot, name, std::move(sensor), xml);
+  recipes_->RobotOf(robot).devices.push_back({name, nullptr, nullptr, true, xml});
+  return added;
+}
+
+SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, Maker<SimulatedSensor> make,
+                                       const ConfigNode& xml) {
+  Require(Stage::kRobots, "AddSensor");
+  SimulatedSensor& added = AddSensorObject(robot, name, make(), xml);
+  recipes_->RobotOf(robot).devices.push_back({name, std::move(make), nullptr, false, xml});
+  return added;
+}
+
+SimulatedSensor& Simulation::AddSensorObject(Entity& robot, const std::string& name,
+                                             std::unique_ptr<SimulatedSensor> sensor, const ConfigNode& xml) {
   Require(Stage::kRobots, "AddSensor");
   CloseWorld();
   if (!robot.controllable) throw LogicError("Simulation::AddSensor: '" + robot.Id() + "' is not a robot");
@@ -145,6 +248,21 @@ SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, s
 
 SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& name,
                                            std::unique_ptr<SimulatedActuator> actuator, const ConfigNode& xml) {
+  SimulatedActuator& added = AddActuatorObject(robot, name, std::move(actuator), xml);
+  recipes_->RobotOf(robot).devices.push_back({name, nullptr, nullptr, true, xml});
+  return added;
+}
+
+SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& name, Maker<SimulatedActuator> make,
+                                           const ConfigNode& xml) {
+  Require(Stage::kRobots, "AddActuator");
+  SimulatedActuator& added = AddActuatorObject(robot, name, make(), xml);
+  recipes_->RobotOf(robot).devices.push_back({name, nullptr, std::move(make), false, xml});
+  return added;
+}
+
+SimulatedActuator& Simulation::AddActuatorObject(Entity& robot, const std::string& name,
+                                                 std::unique_ptr<SimulatedActuator> actuator, const ConfigNode& xml) {
   Require(Stage::kRobots, "AddActuator");
   CloseWorld();
   if (!robot.controllable) throw LogicError("Simulation::AddActuator: '" + robot.Id() + "' is not a robot");
@@ -158,6 +276,28 @@ SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& nam
 
 ControllerHost& Simulation::HostController(Entity& robot, std::unique_ptr<CCI_Controller> controller,
                                            const std::string& label) {
+  ControllerHost& host = HostControllerObject(robot, std::move(controller), label);
+  Recipes::Robot& r = recipes_->RobotOf(robot);
+  r.hosted = true;
+  r.label = label;
+  return host;
+}
+
+ControllerHost& Simulation::HostController(Entity& robot, Maker<CCI_Controller> make, const std::string& label,
+                                           const ConfigNode& element) {
+  Require(Stage::kRobots, "HostController");
+  ControllerHost& host = HostControllerObject(robot, make(), label);
+  Recipes::Robot& r = recipes_->RobotOf(robot);
+  r.hosted = true;
+  r.controller = std::move(make);
+  r.label = label;
+  r.element = element;
+  host.Init(element);
+  return host;
+}
+
+ControllerHost& Simulation::HostControllerObject(Entity& robot, std::unique_ptr<CCI_Controller> controller,
+                                                 const std::string& label) {
   Require(Stage::kRobots, "HostController");
   CloseWorld();
   ControllablePart* part = robot.controllable.get();
@@ -174,6 +314,20 @@ ControllerHost& Simulation::HostController(Entity& robot, std::unique_ptr<CCI_Co
 }
 
 LoopFunctions& Simulation::SetLoopFunctions(std::unique_ptr<LoopFunctions> loop_functions, const ConfigNode& xml) {
+  LoopFunctions& set = SetLoopFunctionsObject(std::move(loop_functions), xml);
+  recipes_->loop_functions = Recipes::Made<LoopFunctions>{nullptr, "", xml};
+  return set;
+}
+
+LoopFunctions& Simulation::SetLoopFunctions(Maker<LoopFunctions> make, const ConfigNode& xml) {
+  Require(Stage::kOutputs, "SetLoopFunctions");
+  if (loop_functions_) throw LogicError("Simulation::SetLoopFunctions twice");
+  LoopFunctions& set = SetLoopFunctionsObject(make(), xml);
+  recipes_->loop_functions = Recipes::Made<LoopFunctions>{std::move(make), "", xml};
+  return set;
+}
+
+LoopFunctions& Simulation::SetLoopFunctionsObject(std::unique_ptr<LoopFunctions> loop_functions, const ConfigNode& xml) {
   Require(Stage::kOutputs, "SetLoopFunctions");
   if (loop_functions_) throw LogicError("Simulation::SetLoopFunctions twice");
   CloseWorld();
@@ -192,12 +346,64 @@ LoopFunctions& Simulation::SetLoopFunctions(std::unique_ptr<LoopFunctions> loop_
 }
 
 Visualization& Simulation::AddVisualization(std::unique_ptr<Visualization> visualization, const ConfigNode& xml) {
+  Visualization& added = AddVisualizationObject(std::move(visualization), xml);
+  recipes_->visualizations.push_back({nullptr, "", xml});
+  return added;
+}
+
+Visualization& Simulation::AddVisualization(Maker<Visualization> make, const ConfigNode& xml) {
+  Require(Stage::kOutputs, "AddVisualization");
+  Visualization& added = AddVisualizationObject(make(), xml);
+  recipes_->visualizations.push_back({std::move(make), "", xml});
+  return added;
+}
+
+Visualization& Simulation::AddVisualizationObject(std::unique_ptr<Visualization> visualization, const ConfigNode& xml) {
   Require(Stage::kOutputs, "AddVisualization");
   CloseWorld();
   stage_ = Stage::kOutputs;
   visualization->Init(xml, *this);
   visualizations_.push_back(std::move(visualization));
   return *visualizations_.back();
+}
+
+void Simulation::AddDistribution(Distribution distribution) {
+  Require(Stage::kWorld, "AddDistribution");
+  for (const Entity* e : distribution.entities) {
+    if (space_.Find(e->Id()) != e) throw LogicError("Simulation::AddDistribution: '" + e->Id() + "' is not in the space");
+    recipes_->distributed.resize(space_.Entities().size(), 0);
+    recipes_->distributed[e->Index()] = 1;
+  }
+  recipes_->distributions.push_back(std::move(distribution));
+}
+
+void Simulation::SetDrawnPose(Entity& entity, const math::Vector3& position, const math::Vector3& orientation_deg,
+                              bool first_trial) const {
+  entity.body.position = position;
+  entity.body.position.z() = std::max(position.z(), space_.FloorZ());
+  const math::Radians yaw(math::Degrees(orientation_deg.x()));
+  entity.body.SetYaw(yaw);
+  if (first_trial)
+    entity.body.orientation = math::FromEuler(yaw, math::Radians(math::Degrees(orientation_deg.y())),
+                                              math::Radians(math::Degrees(orientation_deg.z())));
+}
+
+bool Simulation::DrawnPoseFits(const Entity& entity, std::string* with) const {
+  const double r = entity.body.shape.BoundingRadius();
+  const math::Vector2 p = entity.body.position.head<2>();
+  const math::Vector2 lo = space_.ArenaMin(), hi = space_.ArenaMax();
+  if (p.x() - r < lo.x() || p.x() + r > hi.x() || p.y() - r < lo.y() || p.y() + r > hi.y()) {
+    if (with) *with = "the arena's border";
+    return false;
+  }
+  return !space_.ShapeOverlaps(entity.body.shape, p, entity.body.yaw, UINT32_MAX, with, entity.body.position.z());
+}
+
+std::string Simulation::CannotPlaceMessage(const std::string& id, std::uint64_t k, std::uint64_t quantity,
+                                           unsigned trials, const std::string& with) {
+  return "cannot place '" + id + "' (entity " + std::to_string(k + 1) + " of " + std::to_string(quantity) +
+         ") after " + std::to_string(trials) + " trials (last one hit " + with +
+         "): enlarge the area, lower the quantity or raise max_trials";
 }
 
 void Simulation::Start() {
@@ -274,6 +480,7 @@ void Simulation::ThrowFirstRobotError() {
 
 void Simulation::Step() {
   if (finished_) throw LogicError("Simulation::Step after Finish");
+  if (reset_failed_) throw LogicError("Simulation::Step after a failed Reset");
   if (stage_ != Stage::kStarted) throw LogicError("Simulation::Step before Start (or Load)");
   ++tick_;
   Clock::time_point t = Clock::now();
@@ -633,14 +840,158 @@ void Simulation::Run() {
 void Simulation::Finish() {
   if (finished_) return;
   finished_ = true;
+  EndRun();
+}
+
+void Simulation::EndRun() {
   if (loop_functions_) loop_functions_->Destroy();
   for (auto& v : visualizations_) v->Destroy();
   for (const auto& robot : space_.Robots())
     if (robot->controllable && robot->controllable->host) robot->controllable->host->Destroy();
 }
 
+// ---------------------------------------------------------------------------------------------
+// Reset: back to tick 0 with a new seed. The entities stay and get their poses and parts back;
+// every plugin object is made again, in Load's order, from how it was made the first time.
+
+std::string Simulation::WhyNoReset() const {
+  const auto object = [](const std::string& what) {
+    return what + " was given as an object, not with a Maker: Reset cannot make it again";
+  };
+  for (const auto& e : recipes_->engines)
+    if (!e.make) return object("physics engine '" + e.id + "'");
+  for (const auto& m : recipes_->media)
+    if (!m.make) return object("medium '" + m.id + "'");
+  for (const Entity* robot : space_.Robots()) {
+    const std::size_t i = robot->Index();
+    if (i >= recipes_->robots.size()) return "robot '" + robot->Id() + "' has no controller";
+    const Recipes::Robot& r = recipes_->robots[i];
+    for (const auto& d : r.devices)
+      if (d.given_as_object) return object("robot '" + robot->Id() + "''s device <" + d.name + ">");
+    if (!r.controller)
+      return "robot '" + robot->Id() + "''s " + r.label +
+             " was hosted as an object, not with a Maker (a hardware-in-the-loop robot's is): Reset cannot "
+             "make it again";
+  }
+  if (recipes_->loop_functions && !recipes_->loop_functions->make) return object("the loop functions");
+  for (const auto& v : recipes_->visualizations)
+    if (!v.make) return object("a visualization");
+  for (const auto& e : space_.Entities()) {
+    const auto& parts = recipes_->entities[e->Index()].parts;
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      if (!parts[k])
+        return "entity '" + e->Id() + "' has a part (" + typeid(*e->Parts()[k]).name() +
+               ") that cannot be restored: derive it from sim::ValuePart";
+  }
+  return "";
+}
+
+void Simulation::PlaceAgain() {
+  // As loading placed them: every body that is not drawn first, then each block's entities in
+  // order, each against what is placed before it, with the same draws from the same streams.
+  space_.BeginPlacement();
+  const auto& distributed = recipes_->distributed;
+  for (const auto& e : space_.Entities())
+    if (e->Index() >= distributed.size() || !distributed[e->Index()]) space_.Place(*e);
+  for (const Distribution& d : recipes_->distributions) {
+    RandomStream random = MakeStream(d.stream);
+    for (std::size_t k = 0; k < d.entities.size(); ++k) {
+      Entity& e = *d.entities[k];
+      std::string with;
+      bool placed = false;
+      for (unsigned t = 0; t < d.trials && !placed; ++t) {
+        math::Vector3 position, orientation;
+        d.draw(random, k, position, orientation);
+        SetDrawnPose(e, position, orientation, t == 0);
+        placed = DrawnPoseFits(e, &with);
+      }
+      if (!placed) {
+        space_.EndPlacement();
+        Fail(d.xml, "with seed " + std::to_string(seed_) + ", " +
+                        CannotPlaceMessage(e.Id(), k, d.entities.size(), d.trials, with));
+      }
+      space_.Place(e);
+    }
+  }
+  space_.EndPlacement();
+}
+
+void Simulation::Reset(std::uint64_t seed) {
+  if (stage_ != Stage::kStarted && !reset_failed_)
+    throw LogicError("Simulation::Reset before Start (or Load)");
+  if (const std::string why = WhyNoReset(); !why.empty()) throw InputError("cannot reset: " + why);
+
+  // The run ends; its plugin objects go, in the destructor's order (their code is in libraries
+  // that stay loaded).
+  if (!finished_ && !reset_failed_) EndRun();
+  cross_engine_.reset();
+  visualizations_.clear();
+  loop_functions_.reset();
+  for (Entity* robot : space_.Robots()) {
+    ControllablePart& part = *robot->controllable;
+    part.host.reset();
+    part.sensors.clear();
+    part.actuators.clear();
+    part.sensor_names.clear();
+    part.actuator_names.clear();
+  }
+  media_.clear();
+  engines_.clear();
+
+  tick_ = 0;
+  seed_ = seed;
+  finished_ = false;
+  profile_ = PhaseTimes{};
+  state_changes_.clear();
+  first_error_ = SIZE_MAX;
+  reset_failed_ = true;  // until the end
+  stage_ = Stage::kWorld;
+
+  // The entities as they were added, then the drawn ones drawn again.
+  for (const auto& e : space_.Entities()) {
+    const Recipes::Snapshot& saved = recipes_->entities[e->Index()];
+    e->body = saved.body;
+    if (saved.wheels) *e->wheels = *saved.wheels;
+    if (saved.leds) *e->leds = *saved.leds;
+    for (std::size_t k = 0; k < saved.parts.size(); ++k) e->Parts()[k]->Restore(*saved.parts[k]);
+    e->engine = nullptr;
+  }
+  PlaceAgain();
+
+  // The plugin objects again, as Load made them.
+  for (const auto& r : recipes_->engines) AddEngineObject(r.make(), r.id, r.xml);
+  auto own = [&](Entity& entity, std::size_t k) {
+    PhysicsEngine& engine = *engines_.at(k);
+    if (!engine.CanOwn(entity))
+      throw InputError("with seed " + std::to_string(seed) + ", '" + entity.Id() + "' starts where engine '" +
+                       engine.Id() + "' selects it, but that engine cannot move it");
+    entity.engine = &engine;
+    engine.AddEntity(entity);
+  };
+  if (engine_chooser_) {
+    for (const auto& e : space_.Entities())
+      if (e->body.movable) own(*e, engine_chooser_(*e));
+  } else {
+    for (std::size_t k = 0; k < recipes_->engines.size(); ++k)
+      for (Entity* e : recipes_->engines[k].owned) own(*e, k);
+  }
+  for (const auto& r : recipes_->media) AddMediumObject(r.make(), r.id, r.xml);
+  for (Entity* robot : space_.Robots()) {
+    const Recipes::Robot& r = recipes_->robots[robot->Index()];
+    for (const auto& d : r.devices) {
+      if (d.sensor) AddSensorObject(*robot, d.name, d.sensor(), d.xml);
+      else AddActuatorObject(*robot, d.name, d.actuator(), d.xml);
+    }
+    HostControllerObject(*robot, r.controller(), r.label).Init(r.element);
+  }
+  if (const auto& lf = recipes_->loop_functions) SetLoopFunctionsObject(lf->make(), lf->xml);
+  for (const auto& v : recipes_->visualizations) AddVisualizationObject(v.make(), v.xml);
+  reset_failed_ = false;
+  Start();
+}
+
 // Defined here, where CrossEngine is complete.
-Simulation::Simulation() {
+Simulation::Simulation() : recipes_(std::make_unique<Recipes>()) {
   // The core's own entity types and media, registered as a plugin library registers its own.
   registry_.SetCurrentLibrary("<core>");
   detail::RegisterLocalPlugins(registry_);

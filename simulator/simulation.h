@@ -14,6 +14,7 @@
 // Nothing in 2–3 touches another robot's data, so the result is the same for any thread count.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,6 +63,22 @@ struct PhaseTimes {
 
 class Medium;
 
+// How a plugin object is made (and made again by Simulation::Reset): usually the registry's
+// factory for a name, Simulation::FromRegistry.
+template <typename T>
+using Maker = std::function<std::unique_ptr<T>()>;
+
+// A <distribute> block, as Reset draws it again with the new seed: the same draws from the same
+// stream, each entity tried against the bodies placed before it, as loading does.
+struct Distribution {
+  std::string stream;  // the random stream's name ("distribute/0")
+  // Entity k's next trial: a position (m) and an orientation (yaw, pitch, roll, degrees).
+  std::function<void(RandomStream& random, std::uint64_t k, math::Vector3& position, math::Vector3& orientation_deg)> draw;
+  unsigned trials = 1;            // per entity
+  std::vector<Entity*> entities;  // in drawing order
+  ConfigNode xml;                 // the <distribute> element: a failed placement names it
+};
+
 class Simulation {
  public:
   // The core's own plugins (box, cylinder, the led and range_and_bearing media) are registered;
@@ -87,8 +104,11 @@ class Simulation {
   //   5. Start: the media as the robots start, and every visualization's tick 0. Step follows.
   // A call out of order is a LogicError. Errors of input (a duplicate id, an overlap, a plugin
   // whose Init fails) are InputErrors; with a valid `xml` element, ConfigErrors naming it.
-  // Reset(seed), to come, returns to what Start saw: the poses and parts as they were, every
-  // plugin's Reset, the random streams derived again from the new seed (MakeStream).
+  //
+  // Every call that takes a plugin object has a form that takes a Maker instead: the simulation
+  // makes the object, and makes it again at Reset from the same element (so `xml` must outlive
+  // the simulation: Load's elements are in the simulation's own copy of the document). A
+  // simulation with a plugin given as an object cannot Reset.
   void SetFramework(const Framework& framework);
   // Time per phase, for Profile() (Load: RunOptions::profile).
   void SetProfiling(bool on) { profile_on_ = on; }
@@ -126,6 +146,39 @@ class Simulation {
   LoopFunctions& SetLoopFunctions(std::unique_ptr<LoopFunctions> loop_functions, const ConfigNode& xml = {});
   // A visualization, initialised from `xml`.
   Visualization& AddVisualization(std::unique_ptr<Visualization> visualization, const ConfigNode& xml = {});
+
+  // The same with Makers (see above). HostController's form also runs the host's Init with
+  // `element` (the controller's element), as Reset does again.
+  template <typename T>
+  Maker<T> FromRegistry(const std::string& kind, const std::string& name) {
+    return [this, kind, name] { return registry_.Create<T>(kind, name); };
+  }
+  PhysicsEngine& AddEngine(Maker<PhysicsEngine> make, const std::string& id, const ConfigNode& xml = {});
+  Medium& AddMedium(Maker<Medium> make, const std::string& id, const ConfigNode& xml = {});
+  SimulatedSensor& AddSensor(Entity& robot, const std::string& name, Maker<SimulatedSensor> make,
+                             const ConfigNode& xml = {});
+  SimulatedActuator& AddActuator(Entity& robot, const std::string& name, Maker<SimulatedActuator> make,
+                                 const ConfigNode& xml = {});
+  ControllerHost& HostController(Entity& robot, Maker<CCI_Controller> make, const std::string& label,
+                                 const ConfigNode& element);
+  LoopFunctions& SetLoopFunctions(Maker<LoopFunctions> make, const ConfigNode& xml = {});
+  Visualization& AddVisualization(Maker<Visualization> make, const ConfigNode& xml = {});
+  // Entities placed by drawing (already added, in drawing order): Reset draws them again.
+  void AddDistribution(Distribution distribution);
+  // Which engine (index in Engines()) moves a movable entity, asked again at Reset when the
+  // answer depends on where the entity starts (<entities region_min=...>); without it, every
+  // entity keeps the engine it was given.
+  void SetEngineChooser(std::function<std::size_t(const Entity&)> chooser) { engine_chooser_ = std::move(chooser); }
+  // Trial `first_trial` (or a later one) of a drawn pose, as loading and Reset set it: position
+  // (m; never below the floor), and for the first trial the whole orientation (yaw, pitch, roll
+  // in degrees), for later ones the yaw alone.
+  void SetDrawnPose(Entity& entity, const math::Vector3& position, const math::Vector3& orientation_deg,
+                    bool first_trial) const;
+  // Whether a drawn entity fits where it is: its whole footprint in the arena, overlapping no
+  // body placed so far (`with`: what it hit).
+  bool DrawnPoseFits(const Entity& entity, std::string* with) const;
+  static std::string CannotPlaceMessage(const std::string& id, std::uint64_t k, std::uint64_t quantity,
+                                        unsigned trials, const std::string& with);
   // The end of building: the media as the robots start (the first sense phase reads them) and
   // every visualization's frame of tick 0.
   void Start();
@@ -139,6 +192,19 @@ class Simulation {
   bool IsFinished() const;
   // Ends the run: loop functions and visualizations are destroyed (files flushed).
   void Finish();
+
+  // Back to tick 0 with `seed`: the same state as a fresh load of the experiment with that seed,
+  // without reading the file, loading libraries or building entities again. Every entity gets
+  // back its pose and parts as added (the distributed ones are drawn again from the new seed);
+  // every plugin object (engines, media, devices, controllers, loop functions, visualizations)
+  // ends its run (Destroy, unless Finish did) and is made again from its Maker and element and
+  // initialised, as Load makes it, so that its random streams derive from the new seed and no
+  // state survives. Pointers to plugin objects taken before are invalid after it; entities stay
+  // (same objects, same indices). After Start (or Finish). InputError when a plugin was given as
+  // an object (a hardware-in-the-loop robot's bridge) or an entity has a part that cannot be
+  // restored, or when a distributed entity cannot be placed with the new seed (then the
+  // simulation cannot step until a Reset succeeds).
+  void Reset(std::uint64_t seed);
 
   // --- For plugins and tools. ---
   PluginRegistry& Registry() { return registry_; }
@@ -175,6 +241,30 @@ class Simulation {
   // Where building is (see the build API): each call checks it is not too late.
   enum class Stage { kWorld, kRobots, kOutputs, kStarted };
   void Require(Stage latest, const char* what) const;
+  // The build calls without recording how to make their object again (Reset replays them).
+  PhysicsEngine& AddEngineObject(std::unique_ptr<PhysicsEngine> engine, const std::string& id, const ConfigNode& xml);
+  Medium& AddMediumObject(std::unique_ptr<Medium> medium, const std::string& id, const ConfigNode& xml);
+  SimulatedSensor& AddSensorObject(Entity& robot, const std::string& name, std::unique_ptr<SimulatedSensor> sensor,
+                                   const ConfigNode& xml);
+  SimulatedActuator& AddActuatorObject(Entity& robot, const std::string& name,
+                                       std::unique_ptr<SimulatedActuator> actuator, const ConfigNode& xml);
+  ControllerHost& HostControllerObject(Entity& robot, std::unique_ptr<CCI_Controller> controller,
+                                       const std::string& label);
+  LoopFunctions& SetLoopFunctionsObject(std::unique_ptr<LoopFunctions> loop_functions, const ConfigNode& xml);
+  Visualization& AddVisualizationObject(std::unique_ptr<Visualization> visualization, const ConfigNode& xml);
+  // How every plugin object was made, every entity's parts as added, the distributions.
+  struct Recipes;
+  std::unique_ptr<Recipes> recipes_;
+  std::function<std::size_t(const Entity&)> engine_chooser_;
+  // The end-of-run calls (loop functions, visualizations, controllers), once per run.
+  void EndRun();
+  // Reset's parts: what cannot be made again (message), the entities placed again.
+  std::string WhyNoReset() const;
+  void PlaceAgain();
+  // The simulation's own copy of the loaded document (Load): the elements plugins are made from.
+  std::unique_ptr<ConfigDocument> document_;
+  bool indexed_ = false;  // the space's index is built (once)
+  bool reset_failed_ = false;  // a Reset threw half-way: nothing steps until one succeeds
   // Index the space and set the engines up, once: the world is complete.
   void CloseWorld();
   void SensePhase();

@@ -116,10 +116,13 @@ Entity& Space::Add(std::unique_ptr<Entity> entity) {
   r.entity = static_cast<std::uint32_t>(e.Index());
   bodies_.push_back(r);
   body_of_entity_.push_back(body);
-  if (!e.body.solid) {
-    entities_.push_back(std::move(entity));
-    return e;
-  }
+  entities_.push_back(std::move(entity));
+  if (e.body.solid) AddToPlacement(body);
+  return e;
+}
+
+void Space::AddToPlacement(std::uint32_t body) {
+  const BodyRecord& r = bodies_[body];
   const double reach = r.radius;
   const auto key = [](int cx, int cy) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
@@ -127,16 +130,38 @@ Entity& Space::Add(std::unique_ptr<Entity> entity) {
   };
   if (!PlacementCellsFit(r.center, reach)) {
     placement_large_.push_back(body);
-    entities_.push_back(std::move(entity));
-    return e;
+    return;
   }
   for (int cy = static_cast<int>(std::floor((r.center.y() - reach) / kPlacementCell));
        cy <= static_cast<int>(std::floor((r.center.y() + reach) / kPlacementCell)); ++cy)
     for (int cx = static_cast<int>(std::floor((r.center.x() - reach) / kPlacementCell));
          cx <= static_cast<int>(std::floor((r.center.x() + reach) / kPlacementCell)); ++cx)
       placement_cells_[key(cx, cy)].push_back(body);
-  entities_.push_back(std::move(entity));
-  return e;
+}
+
+void Space::BeginPlacement() {
+  if (!indexed_) throw LogicError("Space::BeginPlacement before BuildIndex");
+  placing_ = true;
+  placement_cells_.clear();
+  placement_large_.clear();
+  placed_.assign(bodies_.size(), 0);
+}
+
+void Space::Place(const Entity& entity) {
+  if (!placing_) throw LogicError("Space::Place outside BeginPlacement/EndPlacement");
+  const std::uint32_t body = BodyOf(entity);
+  if (entity.body.movable) Refresh(body);  // static bodies never move
+  if (!entity.body.solid || placed_[body]) return;
+  placed_[body] = 1;
+  AddToPlacement(body);
+}
+
+void Space::EndPlacement() {
+  placing_ = false;
+  placement_cells_.clear();
+  placement_large_.clear();
+  placed_.clear();
+  UpdateIndex();
 }
 
 Entity* Space::Find(const std::string& id) const {
@@ -288,7 +313,7 @@ double Space::CastRay(const math::Vector2& origin, const math::Vector2& directio
 
 template <typename F>
 void Space::ForEachPlacementCandidate(const math::Vector2& center, double radius, F&& f) const {
-  if (indexed_) {
+  if (indexed_ && !placing_) {
     thread_local std::vector<std::uint32_t> candidates;
     candidates.clear();
     GatherNear(center, radius, candidates);
@@ -301,8 +326,11 @@ void Space::ForEachPlacementCandidate(const math::Vector2& center, double radius
   };
   if (!PlacementCellsFit(center, radius)) {
     // A query as large as that: every body is a candidate (each once).
-    for (const BodyRecord& b : bodies_)
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const BodyRecord& b = bodies_[i];
+      if (placing_ && !placed_[i]) continue;
       if (entities_.size() > b.entity && entities_[b.entity]->body.solid) f(b);
+    }
     return;
   }
   for (std::uint32_t b : placement_large_) f(bodies_[b]);

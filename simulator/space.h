@@ -100,6 +100,14 @@ class Space {
   // Refreshes movable footprints from the entities' poses and re-indexes them.
   void UpdateIndex();
 
+  // Placing again, after BuildIndex (Simulation::Reset draws distributed entities anew): between
+  // BeginPlacement and EndPlacement the placement queries (ShapeOverlaps, DiscOverlaps) see only
+  // the bodies Place()d since, at their entities' poses when placed, as loading saw the bodies
+  // added so far. EndPlacement re-indexes every movable body at its entity's pose.
+  void BeginPlacement();
+  void Place(const Entity& entity);
+  void EndPlacement();
+
   // --- Queries; safe to call from many threads at once between updates. ---
 
   // Appends to `out` the bodies whose footprint may intersect the disc (bounding test only),
@@ -149,6 +157,8 @@ class Space {
   // Does a disc's footprint fit the placement cells (few of them, int indices)?
   static bool PlacementCellsFit(const math::Vector2& center, double radius);
   void Refresh(std::uint32_t body);
+  // Files a solid body into the placement cells (or the large list).
+  void AddToPlacement(std::uint32_t body);
   template <typename F>
   void ForEachPlacementCandidate(const math::Vector2& center, double radius, F&& f) const;
 
@@ -178,6 +188,8 @@ class Space {
   double max_movable_radius_ = 0.0;
   SpatialGrid static_grid_, movable_grid_;
   bool indexed_ = false;
+  bool placing_ = false;        // between BeginPlacement and EndPlacement
+  std::vector<char> placed_;    // per body, while placing_
 };
 
 }  // namespace swarmanoid::sim

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -364,21 +365,32 @@ void CheckParsed(tinyxml2::XMLDocument& doc, const std::string& name) {
 }  // namespace
 
 ConfigDocument ConfigDocument::LoadFile(const std::string& path) {
-  ConfigDocument d;
-  d.file_ = std::make_shared<const std::string>(path);
-  const auto rc = d.doc_->LoadFile(path.c_str());
-  if (rc == tinyxml2::XML_ERROR_FILE_NOT_FOUND || rc == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
-      rc == tinyxml2::XML_ERROR_FILE_READ_ERROR)
-    throw InputError(path + ": cannot read the experiment file");
-  CheckParsed(*d.doc_, path);
-  return d;
+  // Read whole (the text is kept for Clone), then parsed as Parse does.
+  std::string text;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path + ": cannot read the experiment file");
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw InputError(path + ": cannot read the experiment file");
+  return Parse(text, path);
 }
 
 ConfigDocument ConfigDocument::Parse(const std::string& text, const std::string& name) {
   ConfigDocument d;
   d.file_ = std::make_shared<const std::string>(name);
-  d.doc_->Parse(text.c_str(), text.size());
+  d.text_ = std::make_shared<const std::string>(text);
+  d.doc_->Parse(d.text_->c_str(), d.text_->size());
   CheckParsed(*d.doc_, name);
+  return d;
+}
+
+ConfigDocument ConfigDocument::Clone() const {
+  if (!text_) return ConfigDocument();
+  ConfigDocument d = Parse(*text_, *file_);
+  for (const auto& assignment : overrides_) d.ApplyOverride(assignment);
   return d;
 }
 
@@ -449,6 +461,7 @@ void ConfigDocument::ApplyOverride(const std::string& assignment) {
     if (current.empty()) fail("no element matches '" + step + "'");
   }
   for (auto* e : current) e->SetAttribute(attribute.c_str(), value.c_str());
+  overrides_.push_back(assignment);
 }
 
 }  // namespace swarmanoid

@@ -116,9 +116,16 @@ class ConfigDocument {
   // attribute when the element exists; fails when no element matches.
   void ApplyOverride(const std::string& assignment);
 
+  // A document of its own, parsed again from the same text with the same overrides: the same
+  // elements on the same lines. What a simulation keeps, so that the elements its plugins were
+  // made from outlive the caller's document (Simulation::Reset makes them again).
+  ConfigDocument Clone() const;
+
  private:
   std::unique_ptr<tinyxml2::XMLDocument> doc_;
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const std::string> text_;  // what was parsed
+  std::vector<std::string> overrides_;       // applied since, in order
 };
 
 }  // namespace swarmanoid

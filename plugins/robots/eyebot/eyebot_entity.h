@@ -30,14 +30,14 @@ inline constexpr double kMaxTilt = math::kPi / 2;  // rad from straight down
 inline constexpr double kPanTiltSpeed = 3.0;    // rad/s
 
 // The pan-tilt camera's joints (actuator moves, sensor reads).
-struct CameraPart : sim::EntityPart {
+struct CameraPart : sim::ValuePart<CameraPart> {
   ~CameraPart() override;
   math::Radians pan;   // rad, about the vertical axis from the eye-bot's front, CCW
   math::Radians tilt;  // rad from straight down, [0, pi/2]
 };
 
 // The distance scanner's turntable (actuator commands, sensor turns it and reads).
-struct ScannerPart : sim::EntityPart {
+struct ScannerPart : sim::ValuePart<ScannerPart> {
   ~ScannerPart() override;
   bool enabled = false;
   double rpm = 60.0;   // rotations per minute, > 0 CCW

@@ -9,14 +9,14 @@
 namespace swarmanoid::plugins::footbot {
 
 // The gripper's jaws, as the gripper actuator last set them.
-struct GripperStatePart : sim::EntityPart {
+struct GripperStatePart : sim::ValuePart<GripperStatePart> {
   math::Radians aperture = CCI_FootBotGripperActuator::kOpen;  // rad, 0 closed, pi/2 open
 };
 
 // The distance scanner's platform during the last tick: it turned from `angle_start` to
 // `angle_end` (rad, from the robot's front, CCW; not normalised, so that the sweep is the
 // plain interval between them).
-struct DistanceScannerPart : sim::EntityPart {
+struct DistanceScannerPart : sim::ValuePart<DistanceScannerPart> {
   CCI_FootBotDistanceScannerActuator::Mode mode = CCI_FootBotDistanceScannerActuator::Mode::kOff;
   double angle_start = 0.0;  // rad
   double angle_end = 0.0;    // rad

@@ -49,7 +49,7 @@ inline constexpr double kGripperRotationSpeed = 2.0;   // rad/s
 inline constexpr double kGripperApertureSpeed = 2.0;   // rad/s
 
 // Where the head, arms and grippers are (the arms actuator moves them, sensors read them).
-struct JointsPart : sim::EntityPart {
+struct JointsPart : sim::ValuePart<JointsPart> {
   ~JointsPart() override;
   math::Radians head_rotation;                  // rad from the body's front
   math::Radians aperture[2];                    // rad, [0, pi/2]; [0] left, [1] right
@@ -59,7 +59,7 @@ struct JointsPart : sim::EntityPart {
 };
 
 // The rope launcher's state (its actuator runs it, its sensor reads it).
-struct RopePart : sim::EntityPart {
+struct RopePart : sim::ValuePart<RopePart> {
   ~RopePart() override;
   enum class State : std::uint8_t { kRewound, kLaunching, kAttached, kRewinding };
   State state = State::kRewound;
