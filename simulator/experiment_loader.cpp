@@ -10,6 +10,7 @@
 #include "common/logging/log.h"
 #include "simulator/hil/hil_bridge.h"
 #include "simulator/media/medium.h"
+#include "simulator/memory_budget.h"
 #include "simulator/simulation.h"
 
 namespace swarmanoid::sim {
@@ -18,10 +19,21 @@ namespace {
 // Attributes every entity element accepts besides its type's own.
 const std::vector<std::string> kEntityAttributes = {"id"};
 constexpr std::uint64_t kMaxQuantity = 10'000'000;
+// The longest run accepted (length x ticks_per_second, or --ticks): 31 years at 10 ticks per
+// second. More is a mistake (length="1e12" at 1e6 ticks/s), not an experiment.
+constexpr double kMaxTicks = 1e10;
 
 std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
+}
+
+// 1e18 as "1e+18", 600 as "600".
+std::string FormatCount(double n) {
+  std::ostringstream out;
+  if (n < 1e15) out << static_cast<std::uint64_t>(n);
+  else out << n;
+  return out.str();
 }
 
 bool ValidId(const std::string& id) {
@@ -43,6 +55,17 @@ class ExperimentLoader {
   }
 
   void Load() {
+    // An allocation that fails anywhere in here is an error naming what was being built.
+    try {
+      LoadSections();
+    } catch (const std::bad_alloc&) {
+      throw InputError(doc_.FileName() + ": out of memory while loading " + phase_ +
+                       (estimated_bytes_ > 0 ? " (the entities were estimated at " + FormatBytes(estimated_bytes_) + ")" : ""));
+    }
+  }
+
+ private:
+  void LoadSections() {
     const ConfigNode root = doc_.Root();
     if (root.Name() != "swarmanoid-configuration" && root.Name() != "argos-configuration")
       root.Fail("expected the root element <swarmanoid-configuration> (or <argos-configuration>)");
@@ -50,19 +73,34 @@ class ExperimentLoader {
     root.CheckChildren({"framework", "controllers", "loop_functions", "arena", "physics_engines",
                         "media", "visualization"});
     // Section by section, through the simulation's build API (simulation.h), in its order.
+    phase_ = "<framework>";
     LoadFramework(root.RequiredChild("framework"));
+    phase_ = "<controllers>";
     LoadControllers(root.RequiredChild("controllers"));
+    phase_ = "<arena>";
     LoadArena(root.RequiredChild("arena"));
+    phase_ = "<physics_engines>";
     LoadEngines(root.RequiredChild("physics_engines"));
+    phase_ = "<media>";
     if (auto media = root.Child("media")) LoadMedia(*media);
+    phase_ = "the robots' controllers, sensors and actuators";
     WireRobots();
+    phase_ = "<loop_functions>";
     if (auto lf = root.Child("loop_functions")) LoadLoopFunctions(*lf);
+    phase_ = "<visualization>";
     if (options_.frame) LoadFrame(root.Child("visualization"));
     else if (auto vis = root.Child("visualization")) LoadVisualizations(*vis);
+    if (options_.require_end && sim_.MaxTicks() == 0 && !sim_.GetLoopFunctions())
+      throw InputError(doc_.FileName() + ": the experiment has length 0 and no loop functions to stop it; set "
+                       "<experiment length> or pass --ticks");
+    // Outputs are opened only now that the whole file has loaded: a fault anywhere in it leaves
+    // earlier results as they were.
+    phase_ = "the outputs";
+    sim_.Outputs().Open(doc_, sim_.Loader().Loaded());
+    phase_ = "the spatial index, the engines' set-up and the media";
     sim_.Start();
   }
 
- private:
   struct ControllerConfig {
     ConfigNode node;
     const PluginInfo* info = nullptr;
@@ -87,10 +125,21 @@ class ExperimentLoader {
                           experiment.GetText("ticks_per_second"),
                       "ticks_per_second");
     f.seed = experiment.Get<std::uint64_t>("random_seed", 0);
+    const double ticks = std::round(length * f.ticks_per_second);
+    if (ticks > kMaxTicks && !options_.ticks)
+      experiment.Fail("expected at most " + FormatCount(kMaxTicks) + " ticks (length x ticks_per_second), found " +
+                          experiment.GetText("length") + " s x " + experiment.GetText("ticks_per_second") +
+                          " ticks per second = " + FormatCount(ticks) + " ticks",
+                      "length");
     f.max_ticks = static_cast<std::uint64_t>(std::llround(length * f.ticks_per_second));
     if (options_.seed) f.seed = *options_.seed;
     if (options_.threads) threads = *options_.threads;
-    if (options_.ticks) f.max_ticks = *options_.ticks;
+    if (options_.ticks) {
+      if (static_cast<double>(*options_.ticks) > kMaxTicks)
+        throw InputError("--ticks " + std::to_string(*options_.ticks) + ": expected at most " + FormatCount(kMaxTicks) +
+                         " ticks");
+      f.max_ticks = *options_.ticks;
+    }
     f.threads = std::max(1u, threads);
     sim_.SetFramework(f);
     sim_.SetProfiling(options_.profile);
@@ -205,6 +254,22 @@ class ExperimentLoader {
     for (auto& [node, entity] : movables) Add(node, std::move(entity));
     int block = 0;
     for (const ConfigNode& d : arena.Children("distribute")) Distribute(d, block++);
+  }
+
+  // The memory a distributed entity is expected to take (simulator/memory_budget.h).
+  std::uint64_t EstimateBytes(const ConfigNode& proto) {
+    const auto* entry = sim_.Registry().Find("entity", proto.Name());
+    if (!entry) sim_.Registry().ThrowUnknown("entity", proto.Name());
+    const auto type = entry->factory();
+    const auto* entity_type = dynamic_cast<const EntityType*>(type.get());
+    const bool robot = entity_type && entity_type->IsRobot();
+    std::size_t devices = 0;
+    if (auto controller = proto.Child("controller"); robot && controller && controller->Has("config")) {
+      if (auto it = controllers_.find(controller->GetText("config")); it != controllers_.end())
+        for (const char* section : {"sensors", "actuators"})
+          if (auto list = it->second.node.Child(section)) devices += list->Children().size();
+    }
+    return EstimateEntityBytes(robot, devices);
   }
 
   Entity& Add(const ConfigNode& node, std::unique_ptr<Entity> entity) {
@@ -363,6 +428,21 @@ class ExperimentLoader {
       spec.Fail("expected exactly one entity element inside <entity>, found " + std::to_string(prototypes.size()));
     const ConfigNode& proto = prototypes.front();
     const std::string prefix = proto.GetText("id");
+
+    // What the entities will take, before a single one is built: refused when it cannot fit.
+    const std::uint64_t each = EstimateBytes(proto);
+    const std::uint64_t needed = estimated_bytes_ + quantity * each;
+    const std::uint64_t available = AvailableMemoryBytes();
+    if (needed > available)
+      spec.Fail(std::to_string(quantity) + " <" + proto.Name() + "> need about " + FormatBytes(quantity * each) +
+                    " (about " + FormatBytes(each) + " each" +
+                    (estimated_bytes_ > 0 ? ", after " + FormatBytes(estimated_bytes_) + " for the entities before" : "") +
+                    "), more than the " + FormatBytes(available) +
+                    " of memory this process may still allocate: lower the quantity",
+                "quantity");
+    estimated_bytes_ = needed;
+    phase_ = "the <distribute> on line " + std::to_string(d.Line()) + " (" + std::to_string(quantity) + " <" +
+             proto.Name() + ">)";
 
     // The draws are kept: Simulation::Reset draws the block again with its new seed.
     Distribution distribution;
@@ -674,10 +754,29 @@ class ExperimentLoader {
   }
 
   // Robot id -> endpoint of every HIL robot: the XML's hil= attributes, then the command line's
-  // --hil (which wins). A --hil naming no robot is an error.
+  // --hil (which wins). A --hil naming no robot is an error. An experiment file may only listen
+  // on loopback (or a Unix-domain socket): other addresses take the command line, with a warning.
   std::map<std::string, std::string> HilEndpoints() const {
     std::map<std::string, std::string> endpoints;
-    for (const auto& [id, node] : hil_nodes_) endpoints[id] = node.GetText("hil");
+    for (const auto& [id, node] : hil_nodes_) {
+      const std::string text = node.GetText("hil");
+      const std::string& robot_id = id;  // (a structured binding cannot be captured before C++20's clang 16)
+      if (options_.hil.end() != std::find_if(options_.hil.begin(), options_.hil.end(),
+                                             [&](const auto& h) { return h.first == robot_id; }))
+        continue;  // the command line's wins
+      ::swarmanoid::hil::Endpoint endpoint;
+      try {
+        endpoint = ::swarmanoid::hil::Endpoint::Parse(text);
+      } catch (const InputError& e) {
+        node.Fail("robot " + id + " over HIL: " + e.what(), "hil");
+      }
+      if (endpoint.kind == ::swarmanoid::hil::Endpoint::Kind::kTcp && !IsLoopback(endpoint.host))
+        node.Fail("robot " + id + ": an experiment file may listen on loopback only (127.0.0.1, localhost or "
+                  "unix:PATH), found \"" + text + "\"; to serve the robot on " + endpoint.host +
+                  ", name it on the command line: --hil " + id + "@" + text,
+                  "hil");
+      endpoints[id] = text;
+    }
     for (const auto& [id, endpoint] : options_.hil) {
       Entity* robot = sim_.GetSpace().Find(id);
       if (!robot || !robot->IsRobot()) {
@@ -688,10 +787,16 @@ class ExperimentLoader {
         if (!near.empty()) message += "; did you mean '" + near + "'?";
         throw InputError(message);
       }
+      if (auto parsed = ::swarmanoid::hil::Endpoint::Parse(endpoint);
+          parsed.kind == ::swarmanoid::hil::Endpoint::Kind::kTcp && !IsLoopback(parsed.host))
+        LogWarning() << "hil: robot " << id << " listens on " << parsed.ToString()
+                     << ", reachable from other machines (the link carries no authentication)";
       endpoints[id] = endpoint;
     }
     return endpoints;
   }
+  // 127.0.0.0/8.
+  static bool IsLoopback(const std::string& host) { return host.rfind("127.", 0) == 0; }
   double HilTimeout() const { return options_.hil_timeout_s.value_or(hil::kDefaultTimeoutS); }
 
   // --- <loop_functions>, <visualization> -----------------------------------------------------
@@ -750,6 +855,9 @@ class ExperimentLoader {
   const ConfigDocument& doc_;
   const RunOptions& options_;
   std::string xml_dir_;
+  std::string phase_ = "the file";       // what is being built, for an allocation failure
+  std::uint64_t estimated_bytes_ = 0;    // the distributed entities so far
+
   double floor_z_ = 0;
   std::map<std::string, ControllerConfig> controllers_;
   std::map<std::string, bool> pending_ids_;
@@ -765,6 +873,8 @@ class ExperimentLoader {
 void Simulation::Load(const ConfigDocument& document, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   file_ = document.FileName();
+  outputs_->Configure(options.output_dir, options.output_anywhere, options.command_line_outputs);
+  output_config_ = OutputConfig{options.output_dir, options.output_anywhere, options.command_line_outputs};
   // A copy of its own: the elements the plugins are made from must outlive the caller's (Reset
   // makes the plugins again from them).
   document_ = std::make_unique<ConfigDocument>(document.Clone());

@@ -478,10 +478,11 @@ void Simulation::ThrowFirstRobotError() {
   std::rethrow_exception(robot_errors_[i]);
 }
 
-void Simulation::Step() {
-  if (finished_) throw LogicError("Simulation::Step after Finish");
-  if (reset_failed_) throw LogicError("Simulation::Step after a failed Reset");
-  if (stage_ != Stage::kStarted) throw LogicError("Simulation::Step before Start (or Load)");
+void Simulation::Sense() {
+  if (finished_) throw LogicError("Simulation::Sense after Finish");
+  if (reset_failed_) throw LogicError("Simulation::Sense after a failed Reset");
+  if (stage_ != Stage::kStarted) throw LogicError("Simulation::Sense before Start (or Load)");
+  if (sensed_) throw LogicError("Simulation::Sense twice in one tick (Step finishes the tick)");
   ++tick_;
   Clock::time_point t = Clock::now();
   auto lap = [&](double& slot) {
@@ -489,7 +490,6 @@ void Simulation::Step() {
     slot += Since(t);
     t = Clock::now();
   };
-
   if (loop_functions_) {
     try {
       loop_functions_->PreStep();
@@ -500,6 +500,22 @@ void Simulation::Step() {
   lap(profile_.loop_functions);
   SensePhase();
   lap(profile_.sense);
+  sensed_ = true;
+}
+
+void Simulation::Step() {
+  if (finished_) throw LogicError("Simulation::Step after Finish");
+  if (reset_failed_) throw LogicError("Simulation::Step after a failed Reset");
+  if (stage_ != Stage::kStarted) throw LogicError("Simulation::Step before Start (or Load)");
+  if (!sensed_) Sense();
+  sensed_ = false;
+  Clock::time_point t = Clock::now();
+  auto lap = [&](double& slot) {
+    if (!profile_on_) return;
+    slot += Since(t);
+    t = Clock::now();
+  };
+
   ControlPhase();
   // Collect the state machines' reports in robot order (deterministic).
   state_changes_.clear();
@@ -829,7 +845,8 @@ Medium* Simulation::FindMedium(const std::string& id) const {
 
 bool Simulation::IsFinished() const {
   if (finished_) return true;
-  if (max_ticks_ != 0 && tick_ >= max_ticks_) return true;
+  // Ticks done: a tick whose first half ran (Sense) is not done yet.
+  if (max_ticks_ != 0 && tick_ - (sensed_ ? 1 : 0) >= max_ticks_) return true;
   return loop_functions_ && loop_functions_->IsExperimentFinished();
 }
 
@@ -837,17 +854,31 @@ void Simulation::Run() {
   while (!IsFinished()) Step();
 }
 
-void Simulation::Finish() {
+void Simulation::Finish(RunEnd end) {
   if (finished_) return;
   finished_ = true;
-  EndRun();
+  EndRun(end);
 }
 
-void Simulation::EndRun() {
-  if (loop_functions_) loop_functions_->Destroy();
-  for (auto& v : visualizations_) v->Destroy();
+void Simulation::EndRun(RunEnd end) {
+  // Every part ends even when one fails; the first failure is the one reported, and a run whose
+  // ending failed did not finish.
+  std::exception_ptr first;
+  auto guarded = [&](const auto& step) {
+    try {
+      step();
+    } catch (...) {
+      if (!first) first = std::current_exception();
+    }
+  };
+  if (loop_functions_) guarded([&] { loop_functions_->Destroy(); });
+  for (auto& v : visualizations_) guarded([&] { v->Destroy(); });
   for (const auto& robot : space_.Robots())
-    if (robot->controllable && robot->controllable->host) robot->controllable->host->Destroy();
+    if (robot->controllable && robot->controllable->host)
+      guarded([&] { robot->controllable->host->Destroy(); });
+  const RunEnd settled = first && end == RunEnd::kFinished ? RunEnd::kFailed : end;
+  guarded([&] { outputs_->Settle(settled); });
+  if (first) std::rethrow_exception(first);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -921,9 +952,14 @@ void Simulation::Reset(std::uint64_t seed) {
     throw LogicError("Simulation::Reset before Start (or Load)");
   if (const std::string why = WhyNoReset(); !why.empty()) throw InputError("cannot reset: " + why);
 
-  // The run ends; its plugin objects go, in the destructor's order (their code is in libraries
-  // that stay loaded).
-  if (!finished_ && !reset_failed_) EndRun();
+  // The run ends as Finish ends it (its outputs settled: replacing earlier ones when it had
+  // reached its end, as NAME.partial when the reset cut it short); its plugin objects go, in the
+  // destructor's order (their code is in libraries that stay loaded).
+  if (!finished_ && !reset_failed_) {
+    const RunEnd end = IsFinished() ? RunEnd::kFinished : RunEnd::kInterrupted;
+    finished_ = true;
+    EndRun(end);
+  }
   cross_engine_.reset();
   visualizations_.clear();
   loop_functions_.reset();
@@ -937,10 +973,17 @@ void Simulation::Reset(std::uint64_t seed) {
   }
   media_.clear();
   engines_.clear();
+  // A new output folder, configured as Load configured the first: the new run's plugins claim
+  // their outputs again, and they are opened when all are claimed, as loading opens them.
+  const bool outputs_open = outputs_->IsOpen();
+  outputs_ = std::make_unique<OutputFolder>();
+  if (output_config_)
+    outputs_->Configure(output_config_->dir, output_config_->anywhere, output_config_->command_line);
 
   tick_ = 0;
   seed_ = seed;
   finished_ = false;
+  sensed_ = false;
   profile_ = PhaseTimes{};
   state_changes_.clear();
   first_error_ = SIZE_MAX;
@@ -986,6 +1029,7 @@ void Simulation::Reset(std::uint64_t seed) {
   }
   if (const auto& lf = recipes_->loop_functions) SetLoopFunctionsObject(lf->make(), lf->xml);
   for (const auto& v : recipes_->visualizations) AddVisualizationObject(v.make(), v.xml);
+  if (outputs_open && document_) outputs_->Open(*document_, loader_.Loaded());
   reset_failed_ = false;
   Start();
 }

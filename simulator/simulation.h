@@ -25,6 +25,7 @@
 #include "common/control_interface/controller_host.h"
 #include "common/plugin/plugin.h"
 #include "common/utility/random.h"
+#include "simulator/output_folder.h"
 #include "simulator/plugin_kinds.h"
 #include "simulator/plugin_loader.h"
 #include "simulator/space.h"
@@ -42,6 +43,16 @@ struct RunOptions {
   // as (robot id, endpoint "PORT", "HOST:PORT" or "unix:PATH"); overrides <controller hil=...>.
   std::vector<std::pair<std::string, std::string>> hil;
   std::optional<double> hil_timeout_s;  // s to wait for a HIL robot to connect and to answer
+  // The run's output folder (simulator/output_folder.h): outputs the file names resolve inside
+  // it, and may leave it only with output_anywhere. "" = the current folder.
+  std::string output_dir;
+  bool output_anywhere = false;
+  // Outputs the command line names (--result, render's image): checked with the file's own
+  // before anything is opened (no input replaced, no path shared, the folder there and
+  // writable). See simulator/output_folder.h.
+  std::vector<CommandLineOutput> command_line_outputs;
+  // The run must end by itself: a length of 0 without loop functions is an error at load.
+  bool require_end = false;
   // One frame instead of the file's visualizations (`swarmanoid render`): drawn by
   // frame->visualization, configured by its first element in <visualization> if any.
   std::optional<FrameRequest> frame;
@@ -187,11 +198,19 @@ class Simulation {
   // One tick (after Start). A controller or plugin that throws stops the run with an
   // InputError naming it.
   void Step();
+  // The first half of the next tick, for front ends that read the robots' readings before they
+  // act (the Python module's vectorised environment): the tick starts (Tick() counts it), the
+  // loop functions' PreStep and the sense phase run. The next Step finishes that tick (control
+  // and act, physics, update, PostStep, visualizations): Sense then Step is exactly one Step.
+  void Sense();
+  bool Sensed() const { return sensed_; }
   // Ticks until the experiment's length or the loop functions' say-so.
   void Run();
   bool IsFinished() const;
-  // Ends the run: loop functions and visualizations are destroyed (files flushed).
-  void Finish();
+  // Ends the run: loop functions, visualizations and controllers are destroyed, then the outputs
+  // are settled as `end` says (a run that finished replaces earlier outputs; one that failed or
+  // was interrupted keeps its own as NAME.partial). The first failure is thrown at the end.
+  void Finish(RunEnd end = RunEnd::kFinished);
 
   // Back to tick 0 with `seed`: the same state as a fresh load of the experiment with that seed,
   // without reading the file, loading libraries or building entities again. Every entity gets
@@ -209,6 +228,9 @@ class Simulation {
   // --- For plugins and tools. ---
   PluginRegistry& Registry() { return registry_; }
   PluginLoader& Loader() { return loader_; }
+  // Where outputs go: plugins claim theirs here while loading.
+  OutputFolder& Outputs() { return *outputs_; }
+  const OutputFolder& Outputs() const { return *outputs_; }
   Space& GetSpace() { return space_; }
   const Space& GetSpace() const { return space_; }
   ThreadPool& Pool() { return *pool_; }
@@ -254,10 +276,10 @@ class Simulation {
   Visualization& AddVisualizationObject(std::unique_ptr<Visualization> visualization, const ConfigNode& xml);
   // How every plugin object was made, every entity's parts as added, the distributions.
   struct Recipes;
-  std::unique_ptr<Recipes> recipes_;
   std::function<std::size_t(const Entity&)> engine_chooser_;
-  // The end-of-run calls (loop functions, visualizations, controllers), once per run.
-  void EndRun();
+  // The end-of-run calls (loop functions, visualizations, controllers, the outputs settled as
+  // `end` says), once per run.
+  void EndRun(RunEnd end);
   // Reset's parts: what cannot be made again (message), the entities placed again.
   std::string WhyNoReset() const;
   void PlaceAgain();
@@ -283,6 +305,18 @@ class Simulation {
   // gone before the libraries are closed.
   PluginRegistry registry_;
   PluginLoader loader_{registry_};
+  // Outlives the plugins that write into it; Reset replaces it with one configured the same
+  // (output_config_), whose outputs the new run's plugins claim again.
+  std::unique_ptr<OutputFolder> outputs_ = std::make_unique<OutputFolder>();
+  struct OutputConfig {
+    std::string dir;
+    bool anywhere = false;
+    std::vector<CommandLineOutput> command_line;
+  };
+  std::optional<OutputConfig> output_config_;  // as Load configured outputs_
+  // How every plugin object was made, every entity's parts as added (their code is in the
+  // libraries), the distributions.
+  std::unique_ptr<Recipes> recipes_;
 
   std::string file_;
   Space space_;
@@ -297,6 +331,7 @@ class Simulation {
   std::uint64_t seed_ = 0;
   bool profile_on_ = false;
   bool finished_ = false;
+  bool sensed_ = false;  // Sense ran: the tick is half done
   Stage stage_ = Stage::kWorld;
   PhaseTimes profile_;
   double setup_seconds_ = 0;

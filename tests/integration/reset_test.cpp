@@ -8,6 +8,7 @@
 #include <malloc.h>
 
 #include <cstring>
+#include <filesystem>
 #include <regex>
 #include <string>
 
@@ -206,4 +207,36 @@ TEST_CASE("reset: a simulation with a plugin given as an object cannot reset, an
   CHECK_THROWS_WITH(s.Reset(2), ContainsSubstring("cannot reset: physics engine 'k2d' was given as an object"));
   s.Step();  // untouched by the refusal
   CHECK(s.Tick() == 1);
+}
+
+TEST_CASE("reset: the outputs of the run after a reset are those of a fresh run with that seed", "[reset]") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("swarmanoid_reset_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  const std::string path = std::string(SWARMANOID_SOURCE_DIR) + "/experiments/diffusion.xml";
+  const std::string xml = std::regex_replace(ReadFile(path), std::regex(R"(length="60")"), "length=\"3\"");
+  auto run_into = [&](const fs::path& dir, std::uint64_t seed) {
+    auto s = Load(xml, {.seed = seed, .output_dir = dir.string()}, path);
+    s->Run();
+    s->Finish();
+  };
+  run_into(root / "fresh", 4);
+  const std::string fresh = ReadFile((root / "fresh" / "poses.csv").string());
+  REQUIRE(fresh.find("\n30,") != std::string::npos);
+
+  // Cut short by the reset: that run's output is kept as .partial; the next one's replaces it.
+  auto s = Load(xml, {.seed = 9, .output_dir = (root / "reset").string()}, path);
+  for (int i = 0; i < 12; ++i) s->Step();
+  s->Reset(4);
+  CHECK(fs::exists(root / "reset" / "poses.csv.partial"));
+  CHECK_FALSE(fs::exists(root / "reset" / "poses.csv"));
+  s->Run();
+  s->Finish();
+  CHECK(ReadFile((root / "reset" / "poses.csv").string()) == fresh);
+  // Once more from the end of a run.
+  s->Reset(4);
+  s->Run();
+  s->Finish();
+  CHECK(ReadFile((root / "reset" / "poses.csv").string()) == fresh);
+  fs::remove_all(root);
 }

@@ -15,7 +15,7 @@ TEST_CASE("a foot-bot follows the LED chain on the ceiling, round and round") {
   doc.ApplyOverride("visualization/text/@states_file=" +
                     (std::filesystem::temp_directory_path() / ("follow_led_chain_test_states_" + tag + ".csv")).string());
   sim::Simulation s;
-  s.Load(doc);
+  s.Load(doc, WithTestOutputs({}));
   const sim::Entity& robot = *s.GetSpace().Find("fb0");
   const math::Vector2 chain[3] = {{0.6, 0.0}, {1.3, 0.4}, {2.0, 0.0}};
   // The LEDs the robot came within 0.3 m of (on the ground), in order, each visit once.
