@@ -27,3 +27,7 @@ add_executable(swarmanoid cli/main.cpp cli/batch.cpp)
 target_link_libraries(swarmanoid PRIVATE swarmanoid_simulator)
 target_compile_definitions(swarmanoid PRIVATE SWARMANOID_VERSION="${PROJECT_VERSION}")
 install(TARGETS swarmanoid RUNTIME DESTINATION bin)
+
+if(NOT SWARMANOID_SANITIZE AND NOT SWARMANOID_TSAN AND NOT SWARMANOID_FUZZ)
+  add_subdirectory(python)
+endif()

@@ -63,3 +63,19 @@ add_test(NAME "tools: batch --slurm runs a job array on a real single-node Slurm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_batch_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: batch --slurm runs a job array on a real single-node Slurm" PROPERTIES
   ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# The Python module's tests (pytest from Debian, tests/python/): one ctest test per file, each
+# with its own pytest temporary folder under the build.
+if(SWARMANOID_PYTHON_EXECUTABLE AND TARGET _swarmanoid)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/pytest)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(python_test ${python_tests})
+    get_filename_component(python_test_name ${python_test} NAME_WE)
+    add_test(NAME "python: ${python_test_name}"
+             COMMAND ${SWARMANOID_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     --basetemp=${CMAKE_BINARY_DIR}/pytest/${python_test_name} ${python_test}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties("python: ${python_test_name}" PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${SWARMANOID_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SWARMANOID_CLI=$<TARGET_FILE:swarmanoid>;SWARMANOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}:${SWARMANOID_TEST_PLUGIN_DIR}")
+  endforeach()
+endif()
