@@ -70,6 +70,11 @@ struct Simulation::Recipes {
   std::vector<Snapshot> entities;  // by entity index
   std::vector<Distribution> distributions;
   std::vector<char> distributed;  // by entity index
+  // Parts that devices added to their robots while attaching (FindOrAddPart), as the first
+  // Start found them: Reset puts them back once the devices have attached again (which may
+  // have written into them), so that they are as after a fresh load.
+  std::vector<std::vector<std::unique_ptr<EntityPart>>> late_parts;  // by entity index
+  bool late_parts_taken = false;
 
   Robot& RobotOf(const Entity& e) {
     if (robots.size() <= e.Index()) robots.resize(e.Index() + 1);
@@ -409,6 +414,15 @@ std::string Simulation::CannotPlaceMessage(const std::string& id, std::uint64_t 
 void Simulation::Start() {
   Require(Stage::kOutputs, "Start");
   CloseWorld();
+  if (!recipes_->late_parts_taken) {
+    recipes_->late_parts_taken = true;
+    recipes_->late_parts.resize(space_.Entities().size());
+    for (const auto& e : space_.Entities()) {
+      const std::size_t first = recipes_->entities[e->Index()].parts.size();
+      for (std::size_t k = first; k < e->Parts().size(); ++k)
+        recipes_->late_parts[e->Index()].push_back(e->Parts()[k]->Clone());
+    }
+  }
   for (const auto& robot : space_.Robots())
     if (!robot->controllable->host) throw InputError("robot '" + robot->Id() + "' has no controller");
   robot_errors_.assign(space_.Robots().size(), nullptr);
@@ -913,6 +927,11 @@ std::string Simulation::WhyNoReset() const {
       if (!parts[k])
         return "entity '" + e->Id() + "' has a part (" + typeid(*e->Parts()[k]).name() +
                ") that cannot be restored: derive it from sim::ValuePart";
+    const auto& late = recipes_->late_parts[e->Index()];
+    for (std::size_t k = 0; k < late.size(); ++k)
+      if (!late[k])
+        return "entity '" + e->Id() + "' has a part (" + typeid(*e->Parts()[parts.size() + k]).name() +
+               ") that cannot be restored: derive it from sim::ValuePart";
   }
   return "";
 }
@@ -1029,6 +1048,13 @@ void Simulation::Reset(std::uint64_t seed) {
   }
   if (const auto& lf = recipes_->loop_functions) SetLoopFunctionsObject(lf->make(), lf->xml);
   for (const auto& v : recipes_->visualizations) AddVisualizationObject(v.make(), v.xml);
+  // The parts the devices added, as after a fresh load (their Attach ran again on them).
+  for (const auto& e : space_.Entities()) {
+    const std::size_t first = recipes_->entities[e->Index()].parts.size();
+    const auto& late = recipes_->late_parts[e->Index()];
+    for (std::size_t k = 0; k < late.size() && first + k < e->Parts().size(); ++k)
+      e->Parts()[first + k]->Restore(*late[k]);
+  }
   if (outputs_open && document_) outputs_->Open(*document_, loader_.Loaded());
   reset_failed_ = false;
   Start();

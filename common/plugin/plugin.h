@@ -42,8 +42,12 @@ struct PluginInfo {
   std::string long_description;
   std::string author;
   std::vector<ParameterSpec> parameters;
-  // Sensors and actuators: the entity types that carry the device (empty = any robot).
+  // Sensors and actuators: the entity types that carry the device, besides those whose
+  // `devices` name it (empty, and no robot naming it: any robot).
   std::vector<std::string> robots;
+  // Entity types that are robots: the XML names of the devices the robot carries (its device
+  // table, common/robots/<robot>/<robot>_devices.h).
+  std::vector<std::string> devices;
   // Behaviors: the robot state they step on ("CCI_FootBotState"); part of the registry's key,
   // so that behaviors of different robots may share a name. Empty for the other kinds.
   std::string robot_state;
@@ -81,6 +85,9 @@ class PluginRegistry : public PluginRegistrar {
   std::vector<const Entry*> All() const;
   // The names of a kind (of every robot state), sorted.
   std::vector<std::string> Names(const std::string& kind) const;
+  // The entity types that carry a sensor or actuator: those its record names, and the robots
+  // whose records list its XML name ("differential_steering" for "differential_steering:default").
+  std::vector<std::string> Carriers(const PluginInfo& device) const;
   // The names of a kind for one robot state, sorted.
   std::vector<std::string> Names(const std::string& kind, const std::string& robot_state) const;
 
