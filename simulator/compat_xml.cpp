@@ -508,7 +508,10 @@ bool IsArgos3Document(const ConfigDocument& document) {
 
 Argos3Translation TranslateArgos3(ConfigDocument& document, const std::string& working_dir) {
   if (!IsArgos3Document(document)) return {};
-  return Translator(document, working_dir).Run();
+  Argos3Translation t = Translator(document, working_dir).Run();
+  // A simulation keeps a copy of the document (Clone): the copy is translated the same way.
+  document.RecordRewrite([working_dir](ConfigDocument& d) { Translator(d, working_dir).Run(); });
+  return t;
 }
 
 Argos3Translation TranslateArgos3AndNotify(ConfigDocument& document, bool notify) {

@@ -90,10 +90,22 @@ struct ControllablePart {
   ~ControllablePart();
 };
 
-// A part contributed by a plugin (a gripper, a turret, a rope...).
+// A part contributed by a plugin (a gripper, a turret, a rope...). Simulation::Reset returns
+// every entity to its parts as they were when it was added: a part is a plain value, and derives
+// from ValuePart<itself> to say how it is copied and put back. A part that does not (Clone()
+// returns null) makes Reset refuse, naming it.
 class EntityPart {
  public:
   virtual ~EntityPart();
+  virtual std::unique_ptr<EntityPart> Clone() const { return nullptr; }
+  // Back to `saved`, a Clone() of this part (in place: pointers to the part stay valid).
+  virtual void Restore(const EntityPart& saved) { (void)saved; }
+};
+
+template <typename T>
+struct ValuePart : EntityPart {
+  std::unique_ptr<EntityPart> Clone() const override { return std::make_unique<T>(static_cast<const T&>(*this)); }
+  void Restore(const EntityPart& saved) override { static_cast<T&>(*this) = static_cast<const T&>(saved); }
 };
 
 // --- Parts that several plugins share (robots, engines, media, viewers), named for the
@@ -105,7 +117,7 @@ class EntityPart {
 // A rim that grippers lock onto (the hand-bot's ring at foot-bot gripper height). Seen from
 // above it is the circle of radius `radius_m` around the body's axis; it spans
 // [z_bottom_m, z_top_m] above the body's base.
-struct GrippingRingPart : EntityPart {
+struct GrippingRingPart : ValuePart<GrippingRingPart> {
   ~GrippingRingPart() override;
   double radius_m = 0.0;    // m, from the body's vertical axis
   double z_bottom_m = 0.0;  // m, above the body's base
@@ -117,14 +129,14 @@ struct GrippingRingPart : EntityPart {
 // A link between two entities of one engine is that engine's business (kinematics2d's
 // compound, ode's fixed joint); a link across engines follows the simulation's carry rule
 // (simulation.cpp): the gripped entity follows its holders, never the other way round.
-struct GripperLinkPart : EntityPart {
+struct GripperLinkPart : ValuePart<GripperLinkPart> {
   ~GripperLinkPart() override;
   Entity* gripped = nullptr;  // the entity held, nullptr when the gripper holds nothing
 };
 
 // A vertical tether to the ceiling (the hand-bot's rope). The rope launcher writes it in the
 // act phase; the owning engine hangs the body from (anchor, ceiling) and winds it up or down.
-struct TetherPart : EntityPart {
+struct TetherPart : ValuePart<TetherPart> {
   ~TetherPart() override;
   bool attached = false;                 // the magnet holds on the ceiling
   math::Vector2 anchor_m = {0, 0};       // m, x-y of the magnet on the ceiling
@@ -135,7 +147,7 @@ struct TetherPart : EntityPart {
 
 // A flying body's commands and state (the eye-bot). The flight actuator writes the target in
 // the act phase; the engine (pointmass3d) flies the body there and writes the state back.
-struct FlightPart : EntityPart {
+struct FlightPart : ValuePart<FlightPart> {
   ~FlightPart() override;
   enum class Mode { kPosition, kVelocity };
   // Commands.
@@ -164,7 +176,7 @@ struct FlightPart : EntityPart {
 //                    /  mount  \      the body turns under the mount when the mount turns
 //                    \  (body) /      while the gripper holds something
 //                     '-------'
-struct GripperMountPart : EntityPart {
+struct GripperMountPart : ValuePart<GripperMountPart> {
   ~GripperMountPart() override;
   enum class Mode { kPassive, kPositionControl, kSpeedControl };
   Mode mode = Mode::kPassive;             // passive: turns freely (the body may turn under it)
@@ -178,7 +190,7 @@ struct GripperMountPart : EntityPart {
 
 // One RGB LED of its own, apart from the LED ring, with an actuator of its own (the foot-bot's
 // beacon on its mast), seen by the LED media like the ring's LEDs.
-struct SingleLEDPart : EntityPart {
+struct SingleLEDPart : ValuePart<SingleLEDPart> {
   ~SingleLEDPart() override;
   math::Vector3 offset_m = {0, 0, 0};  // m, in the body frame from the base's centre
   Color color = Color::Black();        // black = off
@@ -187,7 +199,7 @@ struct SingleLEDPart : EntityPart {
 // Where a robot's body-fixed cameras look from (the foot-bot's omnidirectional and ceiling
 // cameras on their mast, the e-puck's omnidirectional camera on its turret): the shared blob
 // cameras read it. A robot without one has its cameras on the top of its body.
-struct CameraMountPart : EntityPart {
+struct CameraMountPart : ValuePart<CameraMountPart> {
   ~CameraMountPart() override;
   math::Vector3 offset_m = {0, 0, 0};  // m, in the body frame from the base's centre
 };
@@ -195,7 +207,7 @@ struct CameraMountPart : EntityPart {
 // What a robot's sensors perceived in the last sense phase, kept for viewers (the osmesa
 // overlays): the sensors with something to show write it, visualizations read it, nothing in
 // the simulation does. Body frame.
-struct PerceptionPart : EntityPart {
+struct PerceptionPart : ValuePart<PerceptionPart> {
   ~PerceptionPart() override;
   // A proximity ray: from `start_m` off the body's axis, `height_m` above its base, along
   // `angle` (CCW from the front), `range_m` long; `value` as the sensor read it, in [0, 1]
@@ -219,7 +231,7 @@ struct PerceptionPart : EntityPart {
 // A light source (the <light> entity). Its colour is that of the entity's single LED
 // (leds->leds[0]), so cameras see it through the LED media like any LED; light sensors read
 // its intensity.
-struct LightPart : EntityPart {
+struct LightPart : ValuePart<LightPart> {
   ~LightPart() override;
   double intensity = 1.0;  // relative; 1 = a sensor facing it at its half distance reads 0.5
 };
@@ -227,7 +239,7 @@ struct LightPart : EntityPart {
 // The arena floor's colour (the <floor> entity). Ground sensors ask for the colour under a
 // point; loop functions may replace the function between ticks. It is called from many threads
 // at once in the sense phase: it must not write shared state.
-struct FloorPart : EntityPart {
+struct FloorPart : ValuePart<FloorPart> {
   ~FloorPart() override;
   using ColorFunction = std::function<Color(const math::Vector2& position_m)>;  // arena frame, m
   ColorFunction color_at;
@@ -267,6 +279,7 @@ class Entity {
       if (auto* t = dynamic_cast<T*>(p.get())) return t;
     return nullptr;
   }
+  const std::vector<std::unique_ptr<EntityPart>>& Parts() const { return parts_; }
   // The part of type T, added first if the entity has none (devices sharing a part).
   template <typename T>
   T& FindOrAddPart() {

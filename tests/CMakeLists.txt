@@ -98,3 +98,19 @@ add_test(NAME "tools: scripts/demo's target builds the command and its plugins, 
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo_target_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: scripts/demo's target builds the command and its plugins, no tests, no ARM build" PROPERTIES
   TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# The Python module's tests (pytest from Debian, tests/python/): one ctest test per file, each
+# with its own pytest temporary folder under the build.
+if(SWARMANOID_PYTHON_EXECUTABLE AND TARGET _swarmanoid)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/pytest)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(python_test ${python_tests})
+    get_filename_component(python_test_name ${python_test} NAME_WE)
+    add_test(NAME "python: ${python_test_name}"
+             COMMAND ${SWARMANOID_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     --basetemp=${CMAKE_BINARY_DIR}/pytest/${python_test_name} ${python_test}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties("python: ${python_test_name}" PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${SWARMANOID_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SWARMANOID_CLI=$<TARGET_FILE:swarmanoid>;SWARMANOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}:${SWARMANOID_TEST_PLUGIN_DIR}")
+  endforeach()
+endif()

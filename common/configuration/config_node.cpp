@@ -448,14 +448,29 @@ ConfigDocument ConfigDocument::Parse(const std::string& text, const std::string&
   ConfigDocument d;
   d.file_ = std::make_shared<const std::string>(name);
   CheckAttributeCounts(text, name);
-  d.doc_->Parse(text.c_str(), text.size());
+  d.text_ = std::make_shared<const std::string>(text);
+  d.doc_->Parse(d.text_->c_str(), d.text_->size());
   CheckParsed(*d.doc_, name);
+  return d;
+}
+
+ConfigDocument ConfigDocument::Clone() const {
+  if (!text_) return ConfigDocument();
+  ConfigDocument d = Parse(*text_, *file_);
+  for (const auto& edit : edits_) edit(d);
   return d;
 }
 
 ConfigNode ConfigDocument::Root() const { return ConfigNode(doc_->RootElement(), file_); }
 
 tinyxml2::XMLDocument& ConfigDocument::Xml() { return *doc_; }
+
+void ConfigDocument::RecordRewrite(std::function<void(ConfigDocument&)> replay) {
+  edits_.push_back([replay = std::move(replay)](ConfigDocument& d) {
+    replay(d);
+    d.RecordRewrite(replay);
+  });
+}
 
 void ConfigDocument::ApplyOverride(const std::string& assignment) {
   const auto fail = [&](const std::string& why) -> void {
@@ -522,6 +537,7 @@ void ConfigDocument::ApplyOverride(const std::string& assignment) {
     if (current.empty()) fail("no element matches '" + step + "'");
   }
   for (auto* e : current) e->SetAttribute(attribute.c_str(), value.c_str());
+  edits_.push_back([assignment](ConfigDocument& d) { d.ApplyOverride(assignment); });
 }
 
 }  // namespace swarmanoid

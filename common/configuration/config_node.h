@@ -3,6 +3,7 @@
 // checked, typed attribute getters. Every error names the file, the line, the element and the
 // attribute, says what was expected and what was found ("abc" is not 0, 300 is not a uint8_t,
 // NaN is not a length), and suggests the near miss for unknown names.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -121,9 +122,20 @@ class ConfigDocument {
   // ARGoS3 layer's, simulator/compat_xml.h). Elements they insert report their parent's line.
   tinyxml2::XMLDocument& Xml();
 
+  // Records a rewrite of Xml() that was just applied (a translation pass), so that Clone()
+  // replays it, in order with the overrides.
+  void RecordRewrite(std::function<void(ConfigDocument&)> replay);
+
+  // A document of its own, parsed again from the same text with the same overrides and
+  // rewrites, replayed in order: the same elements on the same lines. What a simulation keeps, so that the elements its plugins were
+  // made from outlive the caller's document (Simulation::Reset makes them again).
+  ConfigDocument Clone() const;
+
  private:
   std::unique_ptr<tinyxml2::XMLDocument> doc_;
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const std::string> text_;  // what was parsed
+  std::vector<std::function<void(ConfigDocument&)>> edits_;  // overrides and rewrites, in order
 };
 
 }  // namespace swarmanoid
