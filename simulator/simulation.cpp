@@ -1,6 +1,7 @@
 #include "simulator/simulation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "common/control_interface/ci_controller.h"
@@ -88,6 +89,25 @@ Entity& Simulation::AddEntity(std::unique_ptr<Entity> entity) {
     throw InputError("'" + e.Id() + "' at " + FormatPosition(e.body.position) + " overlaps '" + with +
                      "': move it or the other body");
   return space_.Add(std::move(entity));
+}
+
+void Simulation::MoveEntity(Entity& e, const math::Vector2& p, math::Radians yaw) {
+  if (!e.body.movable) throw InputError("'" + e.Id() + "' is static: it cannot be moved");
+  const double r = e.body.shape.BoundingRadius();
+  const math::Vector2 lo = space_.ArenaMin(), hi = space_.ArenaMax();
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || p.x() - r < lo.x() - 1e-9 || p.x() + r > hi.x() + 1e-9 ||
+      p.y() - r < lo.y() - 1e-9 || p.y() + r > hi.y() + 1e-9)
+    throw InputError("'" + e.Id() + "' at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                     ") would leave the arena (x in [" + std::to_string(lo.x()) + ", " + std::to_string(hi.x()) +
+                     "], y in [" + std::to_string(lo.y()) + ", " + std::to_string(hi.y()) + "])");
+  std::string with;
+  if (space_.ShapeOverlaps(e.body.shape, p, yaw, static_cast<std::uint32_t>(e.Index()), &with, e.body.position.z()))
+    throw InputError("'" + e.Id() + "' at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                     ") would overlap '" + with + "'");
+  e.body.position.x() = p.x();
+  e.body.position.y() = p.y();
+  e.body.SetYaw(yaw);
+  if (stage_ != Stage::kWorld) space_.UpdateIndex();
 }
 
 PhysicsEngine& Simulation::AddEngine(std::unique_ptr<PhysicsEngine> engine, const std::string& id, const ConfigNode& xml) {

@@ -152,6 +152,10 @@ class Simulation {
   // are settled as `end` says (a run that finished replaces earlier outputs; one that failed or
   // was interrupted keeps its own as NAME.partial). The first failure is thrown at the end.
   void Finish(RunEnd end = RunEnd::kFinished);
+  // Moves a movable entity between ticks (the browser viewer's drag), checked exactly like
+  // placement at load: wholly inside the arena and overlapping no body. InputError with the
+  // reason when refused (nothing moves then). Its engine sees the new pose at the next tick.
+  void MoveEntity(Entity& entity, const math::Vector2& position_m, math::Radians yaw);
 
   // --- For plugins and tools. ---
   PluginRegistry& Registry() { return registry_; }

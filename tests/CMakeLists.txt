@@ -63,3 +63,9 @@ add_test(NAME "tools: batch --slurm runs a job array on a real single-node Slurm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_batch_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: batch --slurm runs a job array on a real single-node Slurm" PROPERTIES
   ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# The browser viewer: its server with a real WebSocket client, its frames, its recordings
+# (their reader fuzzed), and the page in headless chromium.
+if(TARGET swarmanoid_webview)
+  add_subdirectory(webview)
+endif()

@@ -1,4 +1,4 @@
-foreach(vis text osmesa)
+foreach(vis text osmesa webview)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${vis}/CMakeLists.txt)
     add_subdirectory(${vis})
   endif()

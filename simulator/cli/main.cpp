@@ -22,6 +22,12 @@
 #include "simulator/experiment_loader.h"
 #include "simulator/memory_budget.h"
 #include "simulator/simulation.h"
+#ifdef SWARMANOID_WEBVIEW
+#include "simulator/webview/frames.h"
+#include "simulator/webview/recording.h"
+#include "simulator/webview/viewer.h"
+#include "simulator/webview/web_server.h"
+#endif
 
 #ifndef SWARMANOID_VERSION
 #define SWARMANOID_VERSION "0.0.0"
@@ -55,6 +61,14 @@ commands:
                          paths, ".."); without it they are an error
       --result FILE      write the run's outcome (status ok, failed or interrupted, ticks,
                          loop-function results) as JSON to FILE, atomically, in every case
+      --serve [HOST:]PORT  watch and steer the run in a browser at http://127.0.0.1:PORT/
+                         (docs/viewer.md): play, pause, step, run N ticks, reset, inspect and
+                         move robots; the run goes on until Ctrl-C. HOST other than loopback
+                         exposes it to the network (a warning says so). PORT 0: any free port.
+                         The file may ask for it: <visualization><webview port="8080"/>
+      --paused           with --serve: start paused
+      --record FILE      record every tick for `swarmanoid view` (zstd, indexed; FILE
+                         relative to the output folder, like the file's outputs)
       --quiet            print nothing but errors
       Outputs are written to temporary files and replace earlier ones when the run finishes;
       a run that fails or is interrupted (Ctrl-C, SIGTERM: it ends the tick and exits 130)
@@ -71,7 +85,10 @@ commands:
       --seed N, --threads N, --set PATH=VALUE, --quiet   as for run
 )";
 // (the batch command's lines come from batch.cpp, between the two halves)
-constexpr const char* kHelpTail = R"(  query [KIND|NAME]      list installed plugins (all, one kind, or one plugin in detail);
+constexpr const char* kHelpTail = R"(  view FILE [--serve [HOST:]PORT]
+                         replay a recording (run --record) in the browser viewer, with a
+                         timeline to seek (default 127.0.0.1:8080); until Ctrl-C
+  query [KIND|NAME]      list installed plugins (all, one kind, or one plugin in detail);
                          kinds: controller sensor actuator physics_engine entity medium
                                 loop_functions visualization behavior utility
   --help                 this text
@@ -161,6 +178,86 @@ void PrintHelp(std::FILE* out) {
   std::fputs(kHelpTail, out);
 }
 
+// --serve's and view's [HOST:]PORT: 127.0.0.1 unless a host is given.
+std::pair<std::string, std::uint16_t> ParseServe(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  std::string host = colon == std::string::npos ? "127.0.0.1" : spec.substr(0, colon);
+  const std::string port = colon == std::string::npos ? spec : spec.substr(colon + 1);
+  if (host == "localhost") host = "127.0.0.1";
+  unsigned value = 0;
+  auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
+  if (port.empty() || ec != std::errc() || end != port.data() + port.size() || value > 65535)
+    throw UsageError("--serve expects PORT or HOST:PORT (0 to 65535), found '" + spec + "'");
+  return {host, static_cast<std::uint16_t>(value)};
+}
+
+// The file's request for the viewer: <webview port=...> (or ARGoS's <qt-opengl>), "" if none.
+std::string ServeFromFile(const ConfigDocument& doc) {
+  auto vis = doc.Root().Child("visualization");
+  if (!vis) return "";
+  if (auto w = vis->Child("webview")) return w->Has("port") ? w->GetText("port") : "8080";
+  if (vis->Child("qt-opengl")) {
+    std::fprintf(stderr, "swarmanoid: <qt-opengl> is served as the browser viewer on 127.0.0.1:8080 (docs/viewer.md)\n");
+    return "8080";
+  }
+  return "";
+}
+
+// A file the command line names for the run to write (--record): relative to the output
+// folder, and inside it unless outputs may go anywhere.
+std::string ResolveCommandLineOutput(const std::string& option, const std::string& path, const std::string& out_dir,
+                                     bool anywhere) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(out_dir).lexically_normal();
+  const fs::path p = (fs::path(path).is_absolute() ? fs::path(path) : dir / path).lexically_normal();
+  const auto [d, q] = std::mismatch(dir.begin(), dir.end(), p.begin(), p.end());
+  if (!anywhere && d != dir.end())
+    throw InputError(option + " " + path + ": it is outside the run's output folder " + dir.string() +
+                     " (a relative path goes inside it; --allow-output-anywhere allows others)");
+  if (p.filename().empty()) throw InputError(option + " " + path + ": it names a folder, not a file");
+  return p.string();
+}
+
+#ifdef SWARMANOID_WEBVIEW
+std::unique_ptr<webview::Server> StartServer(const std::string& spec, bool quiet) {
+  const auto [host, port] = ParseServe(spec);
+  webview::Server::Options o;
+  o.host = host;
+  o.port = port;
+  o.files = webview::LoadPageFiles(webview::PageDir());
+  auto server = std::make_unique<webview::Server>(std::move(o));
+  if (host.rfind("127.", 0) != 0 && host != "::1")
+    std::fprintf(stderr,
+                 "swarmanoid: warning: the viewer listens on %s: anyone who can reach this machine there can watch "
+                 "and steer the run\n",
+                 host.c_str());
+  // Always printed (tests and scripts read the port from it), even with --quiet.
+  (void)quiet;
+  std::printf("swarmanoid: viewer at http://%s:%u/ (Ctrl-C ends it)\n", host.c_str(), unsigned(server->Port()));
+  std::fflush(stdout);
+  return server;
+}
+
+int View(const std::vector<std::string>& args) {
+  std::string file, serve = "8080";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--serve") {
+      if (i + 1 >= args.size()) throw UsageError("--serve needs a value");
+      serve = args[++i];
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a + " (see swarmanoid --help)");
+    else if (file.empty()) file = a;
+    else throw UsageError("view takes one recording");
+  }
+  if (file.empty()) throw UsageError("view needs a recording (made by swarmanoid run --record FILE)");
+  { webview::RecordingReader check(file); }  // a bad file is an error before anything listens
+  auto server = StartServer(serve, false);
+  CatchStopSignals();
+  webview::ServeReplay(*server, file, &g_stop_signal);
+  return 0;
+}
+#endif
+
 int Run(const std::vector<std::string>& args) {
   std::string file;
   sim::RunOptions options;
@@ -168,6 +265,9 @@ int Run(const std::vector<std::string>& args) {
   bool quiet = false;
   std::string result_file;  // --result: the run's outcome as JSON, for batches
   std::string out_dir;      // --out
+  std::string serve;        // --serve [HOST:]PORT
+  std::string record;       // --record FILE
+  bool paused = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -199,11 +299,15 @@ int Run(const std::vector<std::string>& args) {
     else if (a == "--out") out_dir = value();
     else if (a == "--allow-output-anywhere") options.output_anywhere = true;
     else if (a == "--quiet") quiet = true;
+    else if (a == "--serve") serve = value();
+    else if (a == "--record") record = value();
+    else if (a == "--paused") paused = true;
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a + " (see swarmanoid --help)");
     else if (file.empty()) file = a;
     else throw UsageError("more than one experiment file given");
   }
   if (file.empty()) throw UsageError("run needs an experiment file");
+  if (paused && serve.empty()) throw UsageError("--paused needs --serve");
   if (out_dir.empty()) out_dir = DefaultOutputDir(file);
   options.output_dir = out_dir;
 
@@ -228,17 +332,69 @@ int Run(const std::vector<std::string>& args) {
   // Checked at load, before anything is opened: a result that could not be written must not
   // cost a whole run, and a run that cannot end must not start.
   if (!result_file.empty()) options.command_line_outputs.push_back({"--result", result_file});
-  options.require_end = true;
-  sim::Simulation simulation;
-  simulation.Load(doc, options);
+  // The browser viewer: --serve, or the file's <visualization><webview port=...> (and ARGoS's
+  // <qt-opengl>, served the same way).
+  if (serve.empty()) serve = ServeFromFile(doc);
+  // --record: a path inside the output folder, checked like the file's outputs.
+  std::string record_path;
+  if (!record.empty()) {
+    record_path = ResolveCommandLineOutput("--record", record, out_dir, options.output_anywhere);
+    options.command_line_outputs.push_back({"--record", record_path});
+  }
+#ifndef SWARMANOID_WEBVIEW
+  if (!serve.empty() || !record.empty())
+    throw InputError("--serve and --record need the browser viewer, which this build lacks (it needs Boost's headers "
+                     "and zstd: run scripts/setup, then rebuild)");
+#else
+  std::unique_ptr<webview::Server> server;
+  if (!serve.empty()) server = StartServer(serve, quiet);
+#endif
+  // A served run goes on until Ctrl-C: it need not end by itself.
+  options.require_end = serve.empty();
+  auto load = [&](std::optional<std::uint64_t> seed) {
+    auto s = std::make_unique<sim::Simulation>();
+    sim::RunOptions o = options;
+    if (seed) o.seed = seed;
+    s->Load(doc, o);
+    return s;
+  };
+  std::unique_ptr<sim::Simulation> owned = load(std::nullopt);
+#ifdef SWARMANOID_WEBVIEW
+  std::unique_ptr<webview::RecordingWriter> recorder;
+  webview::LookTable record_looks;
+  std::unique_ptr<webview::SnapshotMaker> record_maker;
+  if (!record_path.empty()) {
+    recorder = std::make_unique<webview::RecordingWriter>(record_path, webview::SceneJson(*owned, "replay", 1),
+                                                          owned->GetSpace().Entities().size());
+    if (!server) {
+      record_maker = std::make_unique<webview::SnapshotMaker>(*owned, record_looks);
+      recorder->Add(record_maker->Make(1), record_looks);
+    }
+  }
+#endif
 
-  const bool progress = !quiet && isatty(STDERR_FILENO);
+  const bool progress = !quiet && isatty(STDERR_FILENO) && serve.empty();
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
   CatchStopSignals();
   try {
-    while (!simulation.IsFinished() && !g_stop_signal) {
+#ifdef SWARMANOID_WEBVIEW
+    if (server) {
+      webview::LiveOptions live;
+      live.first = std::move(owned);
+      live.load = load;
+      live.recorder = recorder.get();
+      live.start_paused = paused;
+      live.stop = &g_stop_signal;
+      owned = webview::ServeLive(*server, std::move(live));
+    }
+#endif
+    sim::Simulation& simulation = *owned;
+    while (serve.empty() && !simulation.IsFinished() && !g_stop_signal) {
       simulation.Step();
+#ifdef SWARMANOID_WEBVIEW
+      if (recorder) recorder->Add(record_maker->Make(1), record_looks);
+#endif
       if (progress) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last > std::chrono::seconds(1)) {
@@ -252,15 +408,32 @@ int Run(const std::vector<std::string>& args) {
     // A failed run still ends cleanly: loop functions write their metrics and the outputs keep
     // what they had, as NAME.partial beside the earlier ones. The first failure is reported.
     if (progress) std::fprintf(stderr, "\r%40s\r", "");
-    try {
-      simulation.Finish(sim::RunEnd::kFailed);
-    } catch (...) {
+#ifdef SWARMANOID_WEBVIEW
+    if (recorder) {
+      try {
+        recorder->Finish(false);
+      } catch (...) {
+      }
     }
-    NoteFailedOutputs(simulation);
+#endif
+    if (owned) {
+      try {
+        owned->Finish(sim::RunEnd::kFailed);
+      } catch (...) {
+      }
+      NoteFailedOutputs(*owned);
+    }
     throw;
   }
+  sim::Simulation& simulation = *owned;
+  std::string recorded;
+#ifdef SWARMANOID_WEBVIEW
+  server.reset();
+  if (recorder) recorded = recorder->Finish(!g_stop_signal || simulation.IsFinished());
+#endif
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const int stop_signal = g_stop_signal;
+  // A served run that reached its end, ended with Ctrl-C, finished.
+  const int stop_signal = serve.empty() || !simulation.IsFinished() ? static_cast<int>(g_stop_signal) : 0;
   if (progress) std::fprintf(stderr, "\r%40s\r", "");
   try {
     simulation.Finish(stop_signal ? sim::RunEnd::kInterrupted : sim::RunEnd::kFinished);
@@ -287,6 +460,7 @@ int Run(const std::vector<std::string>& args) {
                           (simulation.MaxTicks() ? " of " + std::to_string(simulation.MaxTicks()) : std::string()) +
                           "; earlier outputs are left as they were";
     const auto written = simulation.Outputs().Written();
+    if (!recorded.empty()) written.push_back(recorded + " (the recording)");
     if (!written.empty()) message += "; this run's, in whole lines up to that tick:";
     for (const auto& w : written) message += "\n  " + w;
     if (!result_file.empty()) message += "\n  result (status interrupted): " + result_file;
@@ -318,6 +492,7 @@ int Run(const std::vector<std::string>& args) {
     if (!written.empty()) std::printf("  output folder   %s\n", simulation.Outputs().Dir().c_str());
     for (const auto& w : written) std::printf("  wrote           %s\n", DescribeWritten(w, simulation.Outputs().Dir()).c_str());
     if (!result_file.empty()) std::printf("  wrote           %s (the result)\n", result_file.c_str());
+    if (!recorded.empty()) std::printf("  wrote           %s (the recording)\n", DescribeWritten(recorded, simulation.Outputs().Dir()).c_str());
     if (!any && written.empty()) std::printf("  output          none (add a <visualization> to write one)\n");
     if (options.profile) {
       const auto& p = simulation.Profile();
@@ -602,6 +777,11 @@ int main(int argc, char** argv) {
     if (command == "batch") return cli::Batch(rest);
     if (command == "query") return Query(rest);
     if (command == "render") return Render(rest);
+#ifdef SWARMANOID_WEBVIEW
+    if (command == "view") return View(rest);
+#else
+    if (command == "view") throw InputError("view needs the browser viewer, which this build lacks (run scripts/setup, then rebuild)");
+#endif
     throw UsageError("unknown command '" + command + "' (see swarmanoid --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "swarmanoid: %s\n", e.what());

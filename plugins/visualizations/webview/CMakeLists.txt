@@ -1,0 +1,1 @@
+swarmanoid_add_plugin(webview webview_visualization.cpp)

@@ -1,0 +1,318 @@
+#include "simulator/webview/frames.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "common/utility/csv.h"
+#include "common/utility/errors.h"
+#include "simulator/drawing.h"
+#include "simulator/entity.h"
+#include "simulator/simulation.h"
+
+namespace swarmanoid::webview {
+namespace {
+
+template <typename T>
+void Put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+// Reads little-endian values from a message, throwing on a short one.
+struct Reader {
+  std::string_view bytes;
+  std::size_t at = 0;
+  template <typename T>
+  T Get() {
+    if (bytes.size() - at < sizeof(T)) throw InputError("a frame ends early (at byte " + std::to_string(at) + ")");
+    T value;
+    std::memcpy(&value, bytes.data() + at, sizeof(T));
+    at += sizeof(T);
+    return value;
+  }
+  std::string_view Take(std::size_t n) {
+    if (bytes.size() - at < n) throw InputError("a frame ends early (at byte " + std::to_string(at) + ")");
+    auto v = bytes.substr(at, n);
+    at += n;
+    return v;
+  }
+};
+
+// Rounded to 0.1 mm (or 1e-4 of a unit quaternion): the same look gives the same bytes.
+float Round(double v) { return static_cast<float>(std::round(v * 1e4) / 1e4); }
+
+// A Canvas that writes the solids it is given into a look, in the body frame of the entity
+// being drawn.
+class LookCanvas final : public sim::Canvas {
+ public:
+  explicit LookCanvas(const sim::Simulation& s) : floor_(s.GetSpace().FloorZ()), ceiling_(s.GetSpace().CeilingZ()) {}
+  void Begin(const sim::Entity& e) {
+    origin_ = e.body.position;
+    inverse_ = e.body.orientation.toRotationMatrix().transpose();
+    bytes_.clear();
+    count_ = 0;
+    Put<std::uint16_t>(bytes_, 0);
+  }
+  const std::string& End() {
+    std::memcpy(bytes_.data(), &count_, sizeof(count_));
+    return bytes_;
+  }
+
+  Detail CurrentDetail() const override { return Detail::kFull; }
+  double FloorZ() const override { return floor_; }
+  double CeilingZ() const override { return ceiling_; }
+  void Box(const Frame& f, const math::Vector3& c, const math::Vector3& size, sim::Rgba color,
+           sim::Shading shading) override {
+    Solid(0, shading, color, f, c, size);
+  }
+  void Cylinder(const Frame& f, const math::Vector3& base, double radius, double height, sim::Rgba color,
+                sim::Shading shading) override {
+    Solid(1, shading, color, f, base, {radius, radius, height});
+  }
+  void Disc(const Frame& f, const math::Vector3& c, double radius, sim::Rgba color, sim::Shading shading) override {
+    Solid(2, shading, color, f, c, {radius, radius, 0});
+  }
+  void Sphere(const Frame& f, const math::Vector3& c, double radius, sim::Rgba color, sim::Shading shading) override {
+    Solid(3, shading, color, f, c, {radius, radius, radius});
+  }
+  void WorldLine(const math::Vector3& a, const math::Vector3& b, sim::Rgba color, float) override {
+    const math::Vector3 la = inverse_ * (a - origin_), lb = inverse_ * (b - origin_);
+    Header(4, sim::Shading::kGlow, color);
+    for (double v : {la.x(), la.y(), la.z(), 0.0, 0.0, 0.0, 1.0, lb.x(), lb.y(), lb.z()}) Put(bytes_, Round(v));
+  }
+
+ private:
+  void Header(std::uint8_t kind, sim::Shading shading, sim::Rgba color) {
+    ++count_;
+    Put(bytes_, kind);
+    Put(bytes_, static_cast<std::uint8_t>(shading));
+    for (std::uint8_t c : {color.r, color.g, color.b, color.a}) Put(bytes_, c);
+  }
+  void Solid(std::uint8_t kind, sim::Shading shading, sim::Rgba color, const Frame& f, const math::Vector3& c,
+             const math::Vector3& size) {
+    Header(kind, shading, color);
+    const math::Vector3 p = inverse_ * (f.origin + f.rotation * c - origin_);
+    Eigen::Quaterniond q(Eigen::Matrix3d(inverse_ * f.rotation));
+    q.normalize();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), size.x(), size.y(), size.z()})
+      Put(bytes_, Round(v));
+  }
+
+  double floor_, ceiling_;
+  math::Vector3 origin_;
+  Eigen::Matrix3d inverse_;
+  std::string bytes_;
+  std::uint16_t count_ = 0;
+};
+
+}  // namespace
+
+std::uint32_t LookTable::Intern(const std::string& bytes) {
+  std::lock_guard lock(mutex_);
+  auto it = ids_.find(bytes);
+  if (it != ids_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(looks_.size());
+  looks_.push_back(bytes);
+  defined_.push_back(true);
+  ids_.emplace(bytes, id);
+  return id;
+}
+
+void LookTable::Define(std::uint32_t id, std::string bytes) {
+  std::lock_guard lock(mutex_);
+  if (id >= looks_.size()) {
+    looks_.resize(id + 1);
+    defined_.resize(id + 1, false);
+  }
+  looks_[id] = std::move(bytes);
+  defined_[id] = true;
+}
+
+std::string LookTable::Get(std::uint32_t id) const {
+  std::lock_guard lock(mutex_);
+  return id < looks_.size() ? looks_[id] : std::string();
+}
+
+bool LookTable::Has(std::uint32_t id) const {
+  std::lock_guard lock(mutex_);
+  return id < defined_.size() && defined_[id];
+}
+
+std::size_t LookTable::Size() const {
+  std::lock_guard lock(mutex_);
+  return looks_.size();
+}
+
+SnapshotMaker::SnapshotMaker(const sim::Simulation& simulation, LookTable& looks)
+    : simulation_(simulation), looks_(looks) {
+  std::unordered_map<std::string, const sim::EntityDrawing*> by_type;
+  auto& registry = const_cast<sim::Simulation&>(simulation).Registry();
+  for (const auto& e : simulation.GetSpace().Entities()) {
+    auto it = by_type.find(e->Type());
+    if (it == by_type.end()) {
+      const sim::EntityDrawing* drawing = nullptr;
+      if (registry.Find("drawing", e->Type())) {
+        drawings_.push_back(registry.Create<sim::EntityDrawing>("drawing", e->Type()));
+        drawing = drawings_.back().get();
+      }
+      it = by_type.emplace(e->Type(), drawing).first;
+    }
+    drawing_of_.push_back(it->second);
+  }
+}
+
+SnapshotMaker::~SnapshotMaker() = default;
+
+EntityPose QuantizePose(double x, double y, double z, double qx, double qy, double qz, double qw, std::uint32_t look) {
+  EntityPose p;
+  auto mm = [](double v) { return static_cast<std::int32_t>(std::lround(std::clamp(v, -2.0e6, 2.0e6) * 1000.0)); };
+  auto unit = [](double v) { return static_cast<std::int16_t>(std::lround(std::clamp(v, -1.0, 1.0) * 32767.0)); };
+  p.x_mm = mm(x);
+  p.y_mm = mm(y);
+  p.z_mm = mm(z);
+  if (qw < 0) qx = -qx, qy = -qy, qz = -qz, qw = -qw;
+  p.q[0] = unit(qx);
+  p.q[1] = unit(qy);
+  p.q[2] = unit(qz);
+  p.q[3] = unit(qw);
+  p.look = look;
+  return p;
+}
+
+Snapshot SnapshotMaker::Make(std::uint64_t scene) const {
+  Snapshot s;
+  s.tick = simulation_.Tick();
+  s.scene = scene;
+  const auto& entities = simulation_.GetSpace().Entities();
+  s.poses.resize(entities.size());
+  LookCanvas canvas(simulation_);
+  for (std::size_t i = 0; i < entities.size(); ++i) {
+    const sim::Entity& e = *entities[i];
+    canvas.Begin(e);
+    if (i < drawing_of_.size() && drawing_of_[i])
+      drawing_of_[i]->Draw(canvas, e);
+    else
+      sim::DrawBodyShape(canvas, e);
+    const std::uint32_t look = looks_.Intern(canvas.End());
+    const auto& q = e.body.orientation;
+    s.poses[i] = QuantizePose(e.body.position.x(), e.body.position.y(), e.body.position.z(), q.x(), q.y(), q.z(),
+                              q.w(), look);
+  }
+  return s;
+}
+
+std::size_t EncodeFrame(const Snapshot& snapshot, const LookTable& looks, ClientView& view, bool key,
+                        std::string& out) {
+  const std::size_t n = snapshot.poses.size();
+  if (!view.has_poses || view.poses.size() != n) {
+    key = true;
+    view.poses.assign(n, EntityPose{});
+  }
+  if (key) view.known_looks.assign(view.known_looks.size(), false);
+  // Which entities go, and which looks they need that the client does not have.
+  std::vector<std::uint32_t> changed, new_looks;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EntityPose& p = snapshot.poses[i];
+    if (!key && p == view.poses[i]) continue;
+    changed.push_back(static_cast<std::uint32_t>(i));
+    if (p.look >= view.known_looks.size()) view.known_looks.resize(p.look + 1, false);
+    if (!view.known_looks[p.look]) {
+      view.known_looks[p.look] = true;
+      new_looks.push_back(p.look);
+    }
+  }
+  Put<std::uint8_t>(out, kFrameMessage);
+  Put<std::uint8_t>(out, key ? 1 : 0);
+  Put<std::uint64_t>(out, snapshot.tick);
+  Put<std::uint32_t>(out, static_cast<std::uint32_t>(new_looks.size()));
+  for (std::uint32_t id : new_looks) {
+    const std::string bytes = looks.Get(id);
+    Put<std::uint32_t>(out, id);
+    Put<std::uint32_t>(out, static_cast<std::uint32_t>(bytes.size()));
+    out += bytes;
+  }
+  Put<std::uint32_t>(out, static_cast<std::uint32_t>(changed.size()));
+  out.reserve(out.size() + changed.size() * kEntityBytes);
+  for (std::uint32_t i : changed) {
+    const EntityPose& p = snapshot.poses[i];
+    Put(out, i);
+    Put(out, p.x_mm);
+    Put(out, p.y_mm);
+    Put(out, p.z_mm);
+    for (auto q : p.q) Put(out, q);
+    Put(out, p.look);
+    view.poses[i] = p;
+  }
+  view.has_poses = true;
+  return changed.size();
+}
+
+DecodedFrame DecodeFrame(std::string_view bytes, std::size_t max_entities) {
+  Reader r{bytes};
+  DecodedFrame f;
+  if (r.Get<std::uint8_t>() != kFrameMessage) throw InputError("not a frame (its first byte is not 1)");
+  f.key = (r.Get<std::uint8_t>() & 1) != 0;
+  f.tick = r.Get<std::uint64_t>();
+  const auto looks = r.Get<std::uint32_t>();
+  // Every look takes at least 10 bytes: a count larger than the rest of the message allows is
+  // refused before anything is allocated for it.
+  if (looks > (bytes.size() - r.at) / 10) throw InputError("a frame claims " + std::to_string(looks) + " looks, more than its size allows");
+  for (std::uint32_t i = 0; i < looks; ++i) {
+    const auto id = r.Get<std::uint32_t>();
+    const auto size = r.Get<std::uint32_t>();
+    const std::string_view look = r.Take(size);
+    if (look.size() < 2) throw InputError("look " + std::to_string(id) + " is shorter than its header");
+    std::uint16_t solids;
+    std::memcpy(&solids, look.data(), 2);
+    if (look.size() != 2 + solids * kSolidBytes)
+      throw InputError("look " + std::to_string(id) + " has " + std::to_string(look.size()) + " bytes for " +
+                       std::to_string(solids) + " solids");
+    f.looks.emplace_back(id, std::string(look));
+  }
+  const auto entities = r.Get<std::uint32_t>();
+  if (entities > max_entities)
+    throw InputError("a frame has " + std::to_string(entities) + " entities; the scene has " + std::to_string(max_entities));
+  if (entities > (bytes.size() - r.at) / kEntityBytes) throw InputError("a frame ends early (its entities)");
+  f.entities.reserve(entities);
+  for (std::uint32_t i = 0; i < entities; ++i) {
+    EntityPose p;
+    const auto index = r.Get<std::uint32_t>();
+    if (index >= max_entities) throw InputError("a frame names entity " + std::to_string(index) + "; the scene has " + std::to_string(max_entities));
+    p.x_mm = r.Get<std::int32_t>();
+    p.y_mm = r.Get<std::int32_t>();
+    p.z_mm = r.Get<std::int32_t>();
+    for (auto& q : p.q) q = r.Get<std::int16_t>();
+    p.look = r.Get<std::uint32_t>();
+    f.entities.emplace_back(index, p);
+  }
+  if (r.at != bytes.size()) throw InputError("a frame has " + std::to_string(bytes.size() - r.at) + " bytes after its end");
+  return f;
+}
+
+std::string SceneJson(const sim::Simulation& s, const std::string& mode, std::uint64_t scene) {
+  const auto& space = s.GetSpace();
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return std::string(b);
+  };
+  std::string j = "{\"type\":\"scene\",\"mode\":\"" + mode + "\",\"scene\":" + std::to_string(scene) +
+                  ",\"experiment\":\"" + JsonEscape(s.ExperimentFile()) + "\",\"ticks_per_second\":" +
+                  num(s.TicksPerSecond()) + ",\"max_ticks\":" + std::to_string(s.MaxTicks()) + ",\"arena\":{\"size\":[" +
+                  num(space.ArenaSize().x()) + "," + num(space.ArenaSize().y()) + "," + num(space.ArenaSize().z()) +
+                  "],\"center\":[" + num(space.ArenaCenter().x()) + "," + num(space.ArenaCenter().y()) + "," +
+                  num(space.ArenaCenter().z()) + "]},\"robots\":" + std::to_string(space.Robots().size()) +
+                  ",\"entities\":[";
+  bool first = true;
+  for (const auto& e : space.Entities()) {
+    if (!first) j += ',';
+    first = false;
+    j += "{\"id\":\"" + JsonEscape(e->Id()) + "\",\"type\":\"" + JsonEscape(e->Type()) + "\",\"robot\":" +
+         (e->IsRobot() ? "true" : "false") + ",\"movable\":" + (e->body.movable ? "true" : "false") + "}";
+  }
+  return j + "]}";
+}
+
+}  // namespace swarmanoid::webview

@@ -1,0 +1,360 @@
+// The swarmanoid browser viewer: draws the frames the server streams (simulator/webview/
+// frames.h) with three.js instanced meshes, and sends the commands of docs/viewer.md.
+import * as THREE from 'three';
+import { OrbitControls } from '/OrbitControls.js';
+
+const $ = (id) => document.getElementById(id);
+const KIND_BOX = 0, KIND_CYLINDER = 1, KIND_DISC = 2, KIND_SPHERE = 3, KIND_LINE = 4;
+const SOLID_BYTES = 46, ENTITY_BYTES = 28;
+
+// --- three.js scene: z up, like the simulator ---
+const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+renderer.setPixelRatio(1);
+renderer.setSize(innerWidth, innerHeight);
+$('view').appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x2a2d33);
+const camera = new THREE.PerspectiveCamera(45, innerWidth / innerHeight, 0.01, 2000);
+camera.up.set(0, 0, 1);
+const controls = new OrbitControls(camera, renderer.domElement);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x444455, 1.6));
+const sun = new THREE.DirectionalLight(0xffffff, 1.4);
+sun.position.set(3, -4, 8);
+scene.add(sun);
+addEventListener('resize', () => {
+  renderer.setSize(innerWidth, innerHeight);
+  camera.aspect = innerWidth / innerHeight;
+  camera.updateProjectionMatrix();
+});
+
+// Unit solids: a box of side 1, a cylinder of radius 1 and height 1 along y (turned onto z),
+// a sphere of radius 1.
+const unit = {
+  [KIND_BOX]: new THREE.BoxGeometry(1, 1, 1),
+  [KIND_CYLINDER]: new THREE.CylinderGeometry(1, 1, 1, 16),
+  [KIND_SPHERE]: new THREE.SphereGeometry(1, 8, 6),
+};
+const litMaterial = new THREE.MeshLambertMaterial();
+const glowMaterial = new THREE.MeshBasicMaterial();
+const haloMaterial = new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.35, blending: THREE.AdditiveBlending, depthWrite: false });
+
+// --- what the server said ---
+const state = {
+  client: 0, scene: null, tick: 0, status: null, looks: new Map(),
+  poses: [],   // per entity: { p: [x, y, z], q: [x, y, z, w], look }
+  dirty: true, selected: null, fps: 0, frames: 0, lastMessage: null, messages: [],
+};
+window.viewer = state;
+
+// A look's solids, with each one's matrix in the body frame, made once per look.
+const turnYtoZ = new THREE.Matrix4().makeRotationX(Math.PI / 2);
+function parseLook(view, at) {
+  const count = view.getUint16(at, true);
+  const solids = [];
+  let o = at + 2;
+  for (let i = 0; i < count; i++, o += SOLID_BYTES) {
+    const kind = view.getUint8(o), shading = view.getUint8(o + 1);
+    const color = new THREE.Color(view.getUint8(o + 2) / 255, view.getUint8(o + 3) / 255, view.getUint8(o + 4) / 255);
+    const f = (k) => view.getFloat32(o + 6 + 4 * k, true);
+    const c = new THREE.Vector3(f(0), f(1), f(2)), q = new THREE.Quaternion(f(3), f(4), f(5), f(6));
+    const s = [f(7), f(8), f(9)];
+    const m = new THREE.Matrix4();
+    let drawn = kind;
+    if (kind === KIND_BOX) m.compose(c, q, new THREE.Vector3(s[0], s[1], s[2]));
+    else if (kind === KIND_SPHERE) m.compose(c, q, new THREE.Vector3(s[0], s[0], s[0]));
+    else if (kind === KIND_CYLINDER || kind === KIND_DISC) {
+      const h = kind === KIND_DISC ? 0.002 : s[2];
+      m.compose(c, q, new THREE.Vector3(1, 1, 1));
+      m.multiply(new THREE.Matrix4().makeTranslation(0, 0, h / 2)).multiply(turnYtoZ)
+        .multiply(new THREE.Matrix4().makeScale(s[0], h, s[0]));
+      drawn = KIND_CYLINDER;
+    }
+    solids.push({ kind: drawn, line: kind === KIND_LINE, shading, color, matrix: m, size: Math.max(...s.map(Math.abs)),
+                  a: c, b: new THREE.Vector3(s[0], s[1], s[2]) });
+  }
+  return solids;
+}
+
+function applyFrame(buffer) {
+  const view = new DataView(buffer);
+  let o = 0;
+  if (view.getUint8(o) !== 1) return;
+  const key = (view.getUint8(o + 1) & 1) !== 0;
+  state.tick = Number(view.getBigUint64(o + 2, true));
+  o = 10;
+  const looks = view.getUint32(o, true); o += 4;
+  for (let i = 0; i < looks; i++) {
+    const id = view.getUint32(o, true), n = view.getUint32(o + 4, true);
+    state.looks.set(id, parseLook(view, o + 8));
+    o += 8 + n;
+  }
+  const n = view.getUint32(o, true); o += 4;
+  for (let i = 0; i < n; i++, o += ENTITY_BYTES) {
+    const index = view.getUint32(o, true);
+    const p = state.poses[index] || (state.poses[index] = { p: [0, 0, 0], q: [0, 0, 0, 1], look: 0 });
+    p.p[0] = view.getInt32(o + 4, true) / 1000; p.p[1] = view.getInt32(o + 8, true) / 1000; p.p[2] = view.getInt32(o + 12, true) / 1000;
+    for (let k = 0; k < 4; k++) p.q[k] = view.getInt16(o + 16 + 2 * k, true) / 32767;
+    p.look = view.getUint32(o + 24, true);
+  }
+  state.dirty = true;
+  state.frames++;
+  if (key) state.key = state.tick;
+}
+
+// --- instanced meshes, refilled when a frame changed something ---
+const meshes = new Map();  // "kind/shading" -> { mesh, owners }
+let lines = null;
+function meshFor(kind, shading, count) {
+  const key = kind + '/' + shading;
+  let m = meshes.get(key);
+  if (!m || m.capacity < count) {
+    if (m) { scene.remove(m.mesh); m.mesh.dispose(); }
+    const capacity = Math.max(64, Math.ceil(count * 1.5));
+    const material = shading === 0 ? litMaterial : shading === 1 ? glowMaterial : haloMaterial;
+    const mesh = new THREE.InstancedMesh(unit[kind], material, capacity);
+    mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+    mesh.setColorAt(0, new THREE.Color());
+    mesh.frustumCulled = false;
+    scene.add(mesh);
+    m = { mesh, capacity, owners: new Int32Array(capacity) };
+    meshes.set(key, m);
+  }
+  return m;
+}
+
+const bodyMatrix = new THREE.Matrix4(), tmp = new THREE.Matrix4();
+const vp = new THREE.Vector3(), vq = new THREE.Quaternion(), one = new THREE.Vector3(1, 1, 1);
+function rebuild() {
+  const entities = state.poses.length;
+  // Many robots: the smallest parts (LEDs, jaws) are left out; they are a pixel wide anyway.
+  const minSize = entities > 3000 ? 0.02 : 0;
+  const counts = new Map();
+  for (const pose of state.poses) {
+    const look = pose && state.looks.get(pose.look);
+    if (!look) continue;
+    for (const s of look) {
+      if (s.line || s.size < minSize) continue;
+      const key = s.kind + '/' + s.shading;
+      counts.set(key, (counts.get(key) || 0) + 1);
+    }
+  }
+  const used = new Map();
+  for (const [key, count] of counts) {
+    const [kind, shading] = key.split('/').map(Number);
+    used.set(key, { m: meshFor(kind, shading, count), n: 0 });
+  }
+  const linePoints = [], lineColors = [];
+  state.poses.forEach((pose, index) => {
+    const look = pose && state.looks.get(pose.look);
+    if (!look) return;
+    vp.set(pose.p[0], pose.p[1], pose.p[2]); vq.set(pose.q[0], pose.q[1], pose.q[2], pose.q[3]).normalize();
+    bodyMatrix.compose(vp, vq, one);
+    for (const s of look) {
+      if (s.line) {
+        linePoints.push(s.a.clone().applyMatrix4(bodyMatrix), s.b.clone().applyMatrix4(bodyMatrix));
+        lineColors.push(s.color, s.color);
+        continue;
+      }
+      if (s.size < minSize) continue;
+      const u = used.get(s.kind + '/' + s.shading);
+      tmp.multiplyMatrices(bodyMatrix, s.matrix);
+      u.m.mesh.setMatrixAt(u.n, tmp);
+      u.m.mesh.setColorAt(u.n, s.color);
+      u.m.owners[u.n] = index;
+      u.n++;
+    }
+  });
+  for (const [key, m] of meshes) {
+    const u = used.get(key);
+    m.mesh.count = u ? u.n : 0;
+    m.mesh.instanceMatrix.needsUpdate = true;
+    if (m.mesh.instanceColor) m.mesh.instanceColor.needsUpdate = true;
+  }
+  if (lines) { scene.remove(lines); lines.geometry.dispose(); lines = null; }
+  if (linePoints.length) {
+    const g = new THREE.BufferGeometry().setFromPoints(linePoints);
+    g.setAttribute('color', new THREE.Float32BufferAttribute(lineColors.flatMap((c) => [c.r, c.g, c.b]), 3));
+    lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
+    scene.add(lines);
+  }
+  state.dirty = false;
+}
+
+// --- the arena ---
+let floor = null;
+function newScene(s) {
+  state.scene = s;
+  state.poses = [];
+  state.looks.clear();
+  state.dirty = true;
+  if (floor) scene.remove(floor);
+  const [sx, sy] = s.arena.size, [cx, cy, cz] = s.arena.center;
+  const z = cz - s.arena.size[2] / 2;
+  floor = new THREE.Group();
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(sx, sy), new THREE.MeshLambertMaterial({ color: 0xbfc2c8 }));
+  plane.position.set(cx, cy, z - 0.001);
+  floor.add(plane);
+  const grid = new THREE.GridHelper(Math.max(sx, sy), Math.round(Math.max(sx, sy)), 0x8a8d94, 0xa6a9b0);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.set(cx, cy, z);
+  floor.add(grid);
+  scene.add(floor);
+  floor.userData.z = z;
+  topView();
+  $('timeline').style.display = s.mode === 'replay' ? 'flex' : 'none';
+  if (s.mode === 'replay') {
+    $('scrubber').min = s.first_tick; $('scrubber').max = s.last_tick;
+    for (const id of ['run', 'run-ticks', 'reset', 'seed']) $(id).style.display = 'none';
+  }
+}
+function topView() {
+  if (!state.scene) return;
+  const [sx, sy] = state.scene.arena.size, [cx, cy] = state.scene.arena.center;
+  const d = Math.max(sx, sy / camera.aspect) * 1.25 / (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)));
+  camera.position.set(cx, cy - 0.0001, d + floorZ());
+  controls.target.set(cx, cy, floorZ());
+  controls.update();
+}
+const floorZ = () => (floor ? floor.userData.z : 0);
+
+// --- messages from the server ---
+function note(kind, text) {
+  state.lastMessage = { kind, text };
+  state.messages.push({ kind, text });
+  const div = document.createElement('div');
+  div.className = kind;
+  div.textContent = text;
+  $('messages').appendChild(div);
+  while ($('messages').children.length > 6) $('messages').firstChild.remove();
+  setTimeout(() => div.remove(), 15000);
+}
+function showStatus(s) {
+  state.status = s;
+  const parts = [`tick ${s.tick}`, `t ${Number(s.time_s).toFixed(1)} s`, `robots ${s.robots}`];
+  if (s.mode !== 'replay') parts.push(`rtf ${Number(s.real_time_factor).toFixed(2)}`, `${Math.round(s.robot_steps_per_s)} robot-steps/s`);
+  parts.push(s.running ? 'running' : s.finished ? 'finished' : 'paused');
+  const mine = s.controller && s.controller.startsWith(`client ${state.client} `);
+  parts.push(mine ? 'you control' : `watching: ${s.controller} controls`);
+  $('status').textContent = parts.join(' · ');
+  if (s.mode === 'replay') { $('scrubber').value = s.tick; $('tick-label').textContent = `tick ${s.tick} / ${s.last_tick}`; }
+}
+function showInspector(m) {
+  state.inspected = m;
+  $('side').style.display = 'block';
+  const lines = [`${m.id} (${m.entity_type}) at tick ${m.tick}`,
+    `pose  x ${m.pose.x}  y ${m.pose.y}  z ${m.pose.z}  yaw ${m.pose.yaw}`];
+  if (m.leds && m.leds.length) lines.push(`LEDs  ${m.leds.join(' ')}`);
+  if (m.wheels_cm_s) lines.push(`wheels  ${m.wheels_cm_s[0]}  ${m.wheels_cm_s[1]} cm/s`);
+  if (m.controller) lines.push(`controller  ${m.controller}`, `sensors  ${m.sensors.join(', ')}`, `actuators  ${m.actuators.join(', ')}`);
+  if (m.fsm) for (const [machine, st] of Object.entries(m.fsm)) lines.push(`FSM ${machine}: ${st}`);
+  if (m.transitions && m.transitions.length) {
+    lines.push('last transitions:');
+    for (const t of m.transitions) lines.push(`  ${t.tick}  ${t.machine}: ${t.from} -> ${t.to} (${t.label})`);
+  }
+  $('inspector').textContent = lines.join('\n');
+}
+
+let ws;
+function connect() {
+  ws = new WebSocket(`ws://${location.host}/ws`);
+  ws.binaryType = 'arraybuffer';
+  ws.onmessage = (e) => {
+    if (typeof e.data !== 'string') return applyFrame(e.data);
+    const m = JSON.parse(e.data);
+    if (m.type === 'hello') state.client = m.client;
+    else if (m.type === 'scene') newScene(m);
+    else if (m.type === 'status') showStatus(m);
+    else if (m.type === 'inspect') showInspector(m);
+    else note(m.type, m.text);
+  };
+  ws.onclose = () => { $('status').textContent = 'disconnected (is swarmanoid still running?)'; setTimeout(connect, 2000); };
+}
+connect();
+const send = (text) => ws && ws.readyState === 1 && ws.send(text);
+state.send = send;
+
+$('play').onclick = () => send('play');
+$('pause').onclick = () => send('pause');
+$('step').onclick = () => send('step');
+$('run').onclick = () => send(`run ${$('run-ticks').value}`);
+$('speed').onchange = () => send(`speed ${$('speed').value}`);
+$('reset').onclick = () => send($('seed').value ? `reset ${$('seed').value}` : 'reset');
+$('top').onclick = topView;
+$('scrubber').oninput = () => send(`seek ${$('scrubber').value}`);
+
+// --- picking, selecting, dragging ---
+const raycaster = new THREE.Raycaster();
+function entityAt(clientX, clientY) {
+  const r = renderer.domElement.getBoundingClientRect();
+  raycaster.setFromCamera(new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1), camera);
+  const hits = raycaster.intersectObjects([...meshes.values()].map((m) => m.mesh), false);
+  for (const h of hits) {
+    const m = [...meshes.values()].find((x) => x.mesh === h.object);
+    if (m && h.instanceId !== undefined) return m.owners[h.instanceId];
+  }
+  return -1;
+}
+function floorPoint(clientX, clientY) {
+  const r = renderer.domElement.getBoundingClientRect();
+  raycaster.setFromCamera(new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1), camera);
+  const p = new THREE.Vector3();
+  return raycaster.ray.intersectPlane(new THREE.Plane(new THREE.Vector3(0, 0, 1), -floorZ()), p) ? p : null;
+}
+// Where an entity is on the screen (for tests and for following).
+state.screenOf = (id) => {
+  const i = state.scene.entities.findIndex((e) => e.id === id);
+  const pose = state.poses[i];
+  if (!pose) return null;
+  const v = new THREE.Vector3(pose.p[0], pose.p[1], pose.p[2] + 0.05).project(camera);
+  const r = renderer.domElement.getBoundingClientRect();
+  return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+};
+state.select = (id) => { state.selected = id; send(`select ${id}`); };
+let drag = null;
+renderer.domElement.addEventListener('pointerdown', (e) => {
+  const index = entityAt(e.clientX, e.clientY);
+  if (index < 0 || !state.scene) return;
+  const entity = state.scene.entities[index];
+  state.select(entity.id);
+  // A paused run's movable entities can be dragged; the server checks the move.
+  if (state.status && !state.status.running && state.status.mode !== 'replay' && entity.movable) {
+    drag = { id: entity.id };
+    controls.enabled = false;
+  }
+});
+addEventListener('pointerup', (e) => {
+  if (!drag) return;
+  const p = floorPoint(e.clientX, e.clientY);
+  if (p) send(`move ${drag.id} ${p.x.toFixed(4)} ${p.y.toFixed(4)}`);
+  drag = null;
+  controls.enabled = true;
+});
+addEventListener('keydown', (e) => {
+  if (e.target.tagName === 'INPUT') return;
+  if (e.key === ' ') send(state.status && state.status.running ? 'pause' : 'play');
+  if (e.key === 's') send('step');
+  if (e.key === 't') topView();
+  if (e.key === 'f') state.follow = state.follow ? null : state.selected;
+});
+
+// --- the loop: draw every animation frame, count frames per second ---
+let fpsWindow = performance.now(), fpsCount = 0;
+function animate() {
+  requestAnimationFrame(animate);
+  if (state.dirty) rebuild();
+  if (state.follow && state.scene) {
+    const i = state.scene.entities.findIndex((x) => x.id === state.follow);
+    const pose = state.poses[i];
+    if (pose) {
+      const d = new THREE.Vector3().subVectors(camera.position, controls.target);
+      controls.target.set(pose.p[0], pose.p[1], pose.p[2]);
+      camera.position.copy(controls.target).add(d);
+    }
+  }
+  controls.update();
+  renderer.render(scene, camera);
+  fpsCount++;
+  const now = performance.now();
+  if (now - fpsWindow >= 1000) { state.fps = fpsCount * 1000 / (now - fpsWindow); fpsWindow = now; fpsCount = 0; }
+}
+animate();
