@@ -35,13 +35,13 @@ find_package(Boost 1.70 QUIET)
 find_path(ZSTD_INCLUDE_DIR zstd.h)
 find_library(ZSTD_LIBRARY zstd)
 if(Boost_FOUND AND ZSTD_INCLUDE_DIR AND ZSTD_LIBRARY)
-  add_library(swarmanoid_webview SHARED
+  add_library(swarmanoid_webview_server SHARED
     webview/frames.cpp
     webview/recording.cpp
     webview/viewer.cpp
     webview/web_server.cpp)
-  target_include_directories(swarmanoid_webview PRIVATE ${Boost_INCLUDE_DIRS} ${ZSTD_INCLUDE_DIR})
-  target_link_libraries(swarmanoid_webview PUBLIC swarmanoid_simulator PRIVATE ${ZSTD_LIBRARY} Threads::Threads)
+  target_include_directories(swarmanoid_webview_server PRIVATE ${Boost_INCLUDE_DIRS} ${ZSTD_INCLUDE_DIR})
+  target_link_libraries(swarmanoid_webview_server PUBLIC swarmanoid_simulator PRIVATE ${ZSTD_LIBRARY} Threads::Threads)
   # The page: its own files and three.js from npm (scripts/setup), copied into the build, where
   # the server reads them at start (or SWARMANOID_WEBVIEW_DIR).
   set(SWARMANOID_WEBVIEW_DIR ${CMAKE_BINARY_DIR}/share/swarmanoid/webview)
@@ -60,13 +60,13 @@ if(Boost_FOUND AND ZSTD_INCLUDE_DIR AND ZSTD_LIBRARY)
     COMMAND ${CMAKE_COMMAND} -E copy ${_page_sources} ${SWARMANOID_WEBVIEW_DIR}
     DEPENDS ${_page_sources})
   add_custom_target(swarmanoid_webview_page ALL DEPENDS ${_page_outputs})
-  add_dependencies(swarmanoid_webview swarmanoid_webview_page)
-  target_compile_definitions(swarmanoid_webview PRIVATE
+  add_dependencies(swarmanoid_webview_server swarmanoid_webview_page)
+  target_compile_definitions(swarmanoid_webview_server PRIVATE
     SWARMANOID_WEBVIEW_BUILD_DIR="${SWARMANOID_WEBVIEW_DIR}"
     SWARMANOID_WEBVIEW_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/share/swarmanoid/webview")
-  install(TARGETS swarmanoid_webview LIBRARY DESTINATION lib)
+  install(TARGETS swarmanoid_webview_server LIBRARY DESTINATION lib)
   install(FILES ${_page_outputs} DESTINATION share/swarmanoid/webview)
-  target_link_libraries(swarmanoid PRIVATE swarmanoid_webview)
+  target_link_libraries(swarmanoid PRIVATE swarmanoid_webview_server)
   target_compile_definitions(swarmanoid PRIVATE SWARMANOID_WEBVIEW=1)
 else()
   message(STATUS "webview: not built (needs Boost's headers and zstd: scripts/setup installs libboost-dev "

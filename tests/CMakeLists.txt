@@ -66,6 +66,6 @@ set_tests_properties("tools: batch --slurm runs a job array on a real single-nod
 
 # The browser viewer: its server with a real WebSocket client, its frames, its recordings
 # (their reader fuzzed), and the page in headless chromium.
-if(TARGET swarmanoid_webview)
+if(TARGET swarmanoid_webview_server)
   add_subdirectory(webview)
 endif()

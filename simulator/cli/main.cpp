@@ -459,7 +459,7 @@ int Run(const std::vector<std::string>& args) {
                           " after tick " + std::to_string(simulation.Tick()) +
                           (simulation.MaxTicks() ? " of " + std::to_string(simulation.MaxTicks()) : std::string()) +
                           "; earlier outputs are left as they were";
-    const auto written = simulation.Outputs().Written();
+    auto written = simulation.Outputs().Written();
     if (!recorded.empty()) written.push_back(recorded + " (the recording)");
     if (!written.empty()) message += "; this run's, in whole lines up to that tick:";
     for (const auto& w : written) message += "\n  " + w;

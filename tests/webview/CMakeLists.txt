@@ -1,7 +1,7 @@
 # The viewer's tests: a test executable of its own, the only one that includes Boost.Beast (for
 # its WebSocket client).
 add_executable(webview_tests server_test.cpp frames_test.cpp recording_test.cpp)
-target_link_libraries(webview_tests PRIVATE swarmanoid_webview Catch2::Catch2WithMain Threads::Threads)
+target_link_libraries(webview_tests PRIVATE swarmanoid_webview_server Catch2::Catch2WithMain Threads::Threads)
 target_include_directories(webview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${Boost_INCLUDE_DIRS})
 target_compile_definitions(webview_tests PRIVATE SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(webview_tests swarmanoid_all_plugins swarmanoid_test_plugins)

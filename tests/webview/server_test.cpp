@@ -12,6 +12,8 @@
 #include <functional>
 #include <thread>
 
+#include <utility>  // before Boost 1.74's asio, which uses std::exchange without it
+
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
