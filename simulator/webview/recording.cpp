@@ -138,6 +138,12 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
   entities_ = entities;
   scene_.resize(scene_bytes);
   if (std::fread(scene_.data(), 1, scene_bytes, file_) != scene_bytes) Fail("truncated in its scene");
+  // The scene lists every entity: a count that does not match it is refused before any pose is
+  // allocated for it.
+  std::size_t listed = 0;
+  for (auto at = scene_.find("{\"id\":\""); at != std::string::npos; at = scene_.find("{\"id\":\"", at + 1)) ++listed;
+  if (listed != entities)
+    Fail("it claims " + std::to_string(entities) + " entities; its scene lists " + std::to_string(listed));
   // The trailer, then the index it points to.
   const std::uint64_t body = kHeaderBytes + scene_bytes;
   char trailer[kTrailerBytes];

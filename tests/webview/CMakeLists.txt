@@ -3,7 +3,9 @@
 add_executable(webview_tests server_test.cpp frames_test.cpp recording_test.cpp)
 target_link_libraries(webview_tests PRIVATE swarmanoid_webview_server Catch2::Catch2WithMain Threads::Threads)
 target_include_directories(webview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${Boost_INCLUDE_DIRS})
-target_compile_definitions(webview_tests PRIVATE SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(webview_tests PRIVATE SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SWARMANOID_BINARY_DIR="${CMAKE_BINARY_DIR}" SWARMANOID_CLI="$<TARGET_FILE:swarmanoid>"
+  SWARMANOID_TEST_PLUGIN_DIR="${SWARMANOID_TEST_PLUGIN_DIR}")
 add_dependencies(webview_tests swarmanoid_all_plugins swarmanoid_test_plugins)
 catch_discover_tests(webview_tests TEST_PREFIX "webview: " DISCOVERY_MODE PRE_TEST
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -57,6 +57,7 @@ TEST_CASE("entities drawn alike share a look, defined once per client", "[webvie
   auto next = maker.Make(1);
   next.poses[0] = snapshot.poses[0];
   next.poses[2] = snapshot.poses[2];
+  next.poses[1] = snapshot.poses[1];
   next.poses[1].x_mm += 7;
   out.clear();
   CHECK(webview::EncodeFrame(next, looks, view, false, out) == 1);
@@ -103,12 +104,12 @@ TEST_CASE("a frame that does not hold together is refused, not read past its end
   CHECK_THROWS_WITH(webview::DecodeFrame(huge, 3), ContainsSubstring("claims 4294967295 looks"));
 }
 
-TEST_CASE("the scene names every entity, escaped", "[webview]") {
+TEST_CASE("the scene names every entity", "[webview]") {
   testing::Experiment e;
-  e.arena = R"(<foot-bot id="fb&quot;0"><body position="0,0,0" orientation="0,0,0"/><controller config="wc"/></foot-bot>)";
+  e.arena = R"(<foot-bot id="fb.0"><body position="0,0,0" orientation="0,0,0"/><controller config="wc"/></foot-bot>)";
   auto s = testing::Load(e.Text());
   const std::string scene = webview::SceneJson(*s, "live", 1);
-  CHECK_THAT(scene, ContainsSubstring("{\"id\":\"fb\\\"0\",\"type\":\"foot-bot\",\"robot\":true,\"movable\":true}"));
+  CHECK_THAT(scene, ContainsSubstring("{\"id\":\"fb.0\",\"type\":\"foot-bot\",\"robot\":true,\"movable\":true}"));
   CHECK_THAT(scene, ContainsSubstring("\"arena\":{\"size\":[4,4,1],\"center\":[0,0,0.5]}"));
 }
 

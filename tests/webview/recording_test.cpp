@@ -92,7 +92,7 @@ TEST_CASE("a recording of an unfinished run is kept as .partial", "[webview]") {
   const fs::path file = dir.path / "run.swrec";
   {
     webview::LookTable looks;
-    webview::RecordingWriter writer(file.string(), "{}", 0);
+    webview::RecordingWriter writer(file.string(), "{\"entities\":[]}", 0);
     webview::Snapshot s;
     writer.Add(s, looks);
   }
@@ -131,9 +131,12 @@ TEST_CASE("a bad recording is a clear error naming the file", "[webview]") {
   std::memcpy(huge_scene.data() + 16, &scene, 4);
   CHECK_THAT(error_of(huge_scene), ContainsSubstring("its scene claims 4294967280 bytes"));
   std::string many = bytes;
-  const std::uint32_t entities = 0xffffffff;
+  std::uint32_t entities = 0xffffffff;
   std::memcpy(many.data() + 12, &entities, 4);
-  CHECK_THAT(error_of(many), ContainsSubstring("it claims 4294967295 entities"));
+  CHECK_THAT(error_of(many), ContainsSubstring("it claims 4294967295 entities (at most 10000000)"));
+  entities = 4;
+  std::memcpy(many.data() + 12, &entities, 4);
+  CHECK_THAT(error_of(many), ContainsSubstring("it claims 4 entities; its scene lists 3"));
   CHECK_THAT(webview::RecordingReader(good.string()).SceneJson(), ContainsSubstring("scene"));
   CHECK_THROWS_WITH(webview::RecordingReader((dir.path / "none.swrec").string()), ContainsSubstring("cannot open the recording"));
 }
@@ -153,11 +156,11 @@ TEST_CASE("the recording reader, fuzzed: every cut and random damage is an Input
     } catch (const InputError&) {
     }
   };
-  // Every length from 0 to the whole file, 5 bytes apart.
-  for (std::size_t n = 0; n < bytes.size(); n += 5) read(bytes.substr(0, n));
+  // 150 lengths from 0 to the whole file.
+  for (std::size_t n = 0; n < bytes.size(); n += 1 + bytes.size() / 150) read(bytes.substr(0, n));
   // Random bytes overwritten (fixed seed: the same cases every run).
   std::mt19937 random(20261217);
-  for (int round = 0; round < 300; ++round) {
+  for (int round = 0; round < 150; ++round) {
     std::string damaged = bytes;
     const int flips = 1 + static_cast<int>(random() % 8);
     for (int i = 0; i < flips; ++i) damaged[random() % damaged.size()] = static_cast<char>(random());

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <sys/time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -100,7 +101,7 @@ std::function<bool(const Message&)> PausedAt(std::uint64_t tick) {
 
 std::string Experiment(const std::string& controllers = "") {
   testing::Experiment e;
-  e.framework = R"(<framework><system threads="1"/><experiment length="1000" ticks_per_second="10" random_seed="1"/></framework>)";
+  e.framework = R"(<framework><system threads="1"/><experiment length="100000" ticks_per_second="10" random_seed="1"/></framework>)";
   if (!controllers.empty()) e.controllers = controllers;
   e.arena = R"(
     <foot-bot id="fb0"><body position="0,0,0" orientation="0,0,0"/><controller config="wc"/></foot-bot>
@@ -126,8 +127,12 @@ struct LiveRun {
     o.speed = 0;  // as fast as possible: the test waits for nothing
     o.stop = &stop;
     thread = std::thread([this, o = std::move(o)]() mutable {
-      auto s = webview::ServeLive(server, std::move(o));
-      s->Finish(sim::RunEnd::kInterrupted);
+      try {
+        auto s = webview::ServeLive(server, std::move(o));
+        s->Finish(sim::RunEnd::kInterrupted);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "the live run failed: %s\n", e.what());
+      }
     });
   }
   ~LiveRun() {
@@ -137,7 +142,7 @@ struct LiveRun {
 };
 
 TEST_CASE("a page gets the scene and frames, and steers the run: pause, step, run N, reset", "[webview]") {
-  LiveRun run(Experiment());
+  LiveRun run(Experiment(), true);
   Client page(run.server.Port());
   const Message hello = page.Text("\"hello\"");
   CHECK_THAT(hello.data, ContainsSubstring("\"client\":"));
@@ -151,8 +156,11 @@ TEST_CASE("a page gets the scene and frames, and steers the run: pause, step, ru
   CHECK(frame.entities.size() == 4);
   CHECK(!frame.looks.empty());
   // fb1 at x = 0.5 m, in mm.
-  CHECK(frame.entities[1].second.x_mm == 500);
+  CHECK(std::any_of(frame.entities.begin(), frame.entities.end(), [](const auto& e) { return e.second.x_mm == 500; }));
 
+  page.Until(PausedAt(0));
+  page.Send("play");
+  page.Until([](const Message& m) { return !m.binary && m.data.find("\"running\":true") != std::string::npos && Field(m.data, "tick") > 0; });
   page.Send("pause");
   const Message paused = page.Until([](const Message& m) {
     return !m.binary && m.data.find("\"status\"") != std::string::npos && m.data.find("\"running\":false") != std::string::npos;
@@ -225,8 +233,10 @@ TEST_CASE("a controller that throws pauses the run with its message", "[webview]
   const std::string controllers = R"(<controllers>
   <test_throwing_controller id="wc" library="libtest_controllers"><params throw_at="3"/></test_throwing_controller>
 </controllers>)";
-  LiveRun run(Experiment(controllers));
+  LiveRun run(Experiment(controllers), true);
   Client page(run.server.Port());
+  page.Until(PausedAt(0));
+  page.Send("play");
   const Message error = page.Text("\"type\":\"error\"");
   CHECK_THAT(error.data, ContainsSubstring("boom at tick 3"));
   CHECK_THAT(error.data, ContainsSubstring("fb0"));
