@@ -339,7 +339,6 @@ int Run(const std::vector<std::string>& args) {
   std::string record_path;
   if (!record.empty()) {
     record_path = ResolveCommandLineOutput("--record", record, out_dir, options.output_anywhere);
-    options.command_line_outputs.push_back({"--record", record_path});
   }
 #ifndef SWARMANOID_WEBVIEW
   if (!serve.empty() || !record.empty())
@@ -364,6 +363,8 @@ int Run(const std::vector<std::string>& args) {
   webview::LookTable record_looks;
   std::unique_ptr<webview::SnapshotMaker> record_maker;
   if (!record_path.empty()) {
+    // Checked like the file's outputs once the folder is there: not an input, not another output.
+    owned->Outputs().CheckCommandLineOutput("--record", record_path);
     recorder = std::make_unique<webview::RecordingWriter>(record_path, webview::SceneJson(*owned, "replay", 1),
                                                           owned->GetSpace().Entities().size());
     if (!server) {

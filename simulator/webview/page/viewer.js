@@ -318,13 +318,14 @@ renderer.domElement.addEventListener('pointerdown', (e) => {
   state.select(entity.id);
   // A paused run's movable entities can be dragged; the server checks the move.
   if (state.status && !state.status.running && state.status.mode !== 'replay' && entity.movable) {
-    drag = { id: entity.id };
+    drag = { id: entity.id, x: e.clientX, y: e.clientY };
     controls.enabled = false;
   }
 });
 addEventListener('pointerup', (e) => {
   if (!drag) return;
-  const p = floorPoint(e.clientX, e.clientY);
+  // A click (no drag) only selects.
+  const p = Math.hypot(e.clientX - drag.x, e.clientY - drag.y) > 4 ? floorPoint(e.clientX, e.clientY) : null;
   if (p) send(`move ${drag.id} ${p.x.toFixed(4)} ${p.y.toFixed(4)}`);
   drag = null;
   controls.enabled = true;
