@@ -63,6 +63,23 @@ add_test(NAME "tools: batch --slurm runs a job array on a real single-node Slurm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_batch_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: batch --slurm runs a job array on a real single-node Slurm" PROPERTIES
   ENVIRONMENT "SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME "tools: the plot scripts find a Python with matplotlib or say which Python to use"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_python_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("tools: the plot scripts find a Python with matplotlib or say which Python to use" PROPERTIES
+  TIMEOUT 120 SKIP_RETURN_CODE 77)
+add_test(NAME "docs: docs/reference.md is what swarmanoid query --markdown prints"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/reference_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("docs: docs/reference.md is what swarmanoid query --markdown prints" PROPERTIES TIMEOUT 60)
+add_test(NAME "docs: every code block of README.md and docs/ builds, runs or is found in its file"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("docs: every code block of README.md and docs/ builds, runs or is found in its file" PROPERTIES TIMEOUT 300)
+add_test(NAME "docs: check_docs.py names the page, the line and the reason of each fault"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("docs: check_docs.py names the page, the line and the reason of each fault" PROPERTIES TIMEOUT 60)
+add_test(NAME "tools: scripts/demo's target builds the command and its plugins, no tests, no ARM build"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo_target_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("tools: scripts/demo's target builds the command and its plugins, no tests, no ARM build" PROPERTIES
+  TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # The browser viewer: its server with a real WebSocket client, its frames, its recordings
 # (their reader fuzzed), and the page in headless chromium.
