@@ -390,6 +390,9 @@ int Run(const std::vector<std::string>& args) {
   std::unique_ptr<webview::SnapshotMaker> record_maker;
   if (!record_path.empty()) {
     // Checked like the file's outputs once the folder is there: not an input, not another output.
+    // (The folder is there once the run starts, even when the file itself writes nothing.)
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(record_path).parent_path(), ec);
     owned->Outputs().CheckCommandLineOutput("--record", record_path);
     recorder = std::make_unique<webview::RecordingWriter>(record_path, webview::SceneJson(*owned, "replay", 1),
                                                           owned->GetSpace().Entities().size());

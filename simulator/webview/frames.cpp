@@ -50,6 +50,7 @@ class LookCanvas final : public sim::Canvas {
   void Begin(const sim::Entity& e) {
     origin_ = e.body.position;
     inverse_ = e.body.orientation.toRotationMatrix().transpose();
+    has_last_ = false;
     bytes_.clear();
     count_ = 0;
     Put<std::uint16_t>(bytes_, 0);
@@ -93,9 +94,16 @@ class LookCanvas final : public sim::Canvas {
              const math::Vector3& size) {
     Header(kind, shading, color);
     const math::Vector3 p = inverse_ * (f.origin + f.rotation * c - origin_);
-    Eigen::Quaterniond q(Eigen::Matrix3d(inverse_ * f.rotation));
-    q.normalize();
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    // Most solids share their frame with the ones before (the LEDs, the body's parts): the
+    // rotation in the body frame is worked out once per frame.
+    if (!has_last_ || f.rotation != last_rotation_) {
+      last_rotation_ = f.rotation;
+      has_last_ = true;
+      last_q_ = Eigen::Quaterniond(Eigen::Matrix3d(inverse_ * f.rotation));
+      last_q_.normalize();
+      if (last_q_.w() < 0) last_q_.coeffs() = -last_q_.coeffs();
+    }
+    const Eigen::Quaterniond& q = last_q_;
     for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), size.x(), size.y(), size.z()})
       Put(bytes_, Round(v));
   }
@@ -103,6 +111,9 @@ class LookCanvas final : public sim::Canvas {
   double floor_, ceiling_;
   math::Vector3 origin_;
   Eigen::Matrix3d inverse_;
+  bool has_last_ = false;
+  Eigen::Matrix3d last_rotation_;
+  Eigen::Quaterniond last_q_;
   std::string bytes_;
   std::uint16_t count_ = 0;
 };
@@ -195,7 +206,16 @@ Snapshot SnapshotMaker::Make(std::uint64_t scene) const {
       drawing_of_[i]->Draw(canvas, e);
     else
       sim::DrawBodyShape(canvas, e);
-    const std::uint32_t look = looks_.Intern(canvas.End());
+    if (last_bytes_.size() != entities.size()) {
+      last_bytes_.assign(entities.size(), std::string());
+      last_look_.assign(entities.size(), 0);
+    }
+    const std::string& bytes = canvas.End();
+    if (last_bytes_[i].empty() || bytes != last_bytes_[i]) {
+      last_look_[i] = looks_.Intern(bytes);
+      last_bytes_[i] = bytes;
+    }
+    const std::uint32_t look = last_look_[i];
     const auto& q = e.body.orientation;
     s.poses[i] = QuantizePose(e.body.position.x(), e.body.position.y(), e.body.position.z(), q.x(), q.y(), q.z(),
                               q.w(), look);

@@ -84,6 +84,9 @@ class SnapshotMaker {
   // One drawing per entity (nullptr: its body shape), made once.
   std::vector<const sim::EntityDrawing*> drawing_of_;
   std::vector<std::unique_ptr<sim::EntityDrawing>> drawings_;
+  // Each entity's last look, so that an unchanged look is not looked up again.
+  mutable std::vector<std::string> last_bytes_;
+  mutable std::vector<std::uint32_t> last_look_;
 };
 
 // What a client already has: the poses it was last sent and the looks it knows.

@@ -172,7 +172,11 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
   auto last_status = Clock::now() - std::chrono::seconds(1);
   bool dirty = true;  // the status and inspectors are due now
 
+  // A page shows at most ~30 frames a second: a run going faster than that is sampled (at most
+  // one snapshot per 1/30 s), unless it is recorded, which takes every tick.
+  auto last_publish = Clock::now() - std::chrono::seconds(1);
   auto publish = [&] {
+    last_publish = Clock::now();
     auto snapshot = std::make_shared<Snapshot>(maker->Make(scene));
     if (recorder) recorder->Add(*snapshot, *looks);
     server.Publish(std::move(snapshot));
@@ -313,7 +317,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
       }
       live.Note(*simulation);
       pace.Ticked(simulation->TickLength());
-      publish();
+      if (recorder || Clock::now() - last_publish >= std::chrono::milliseconds(33) || run_left == 1) publish();
       if (run_left > 0 && --run_left == 0) {
         running = false;
         dirty = true;
@@ -322,6 +326,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
         running = false;
         dirty = true;
       }
+      if (!running) publish();
     }
     if (dirty || Clock::now() - last_status > std::chrono::milliseconds(200)) status();
   }
