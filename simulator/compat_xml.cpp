@@ -479,7 +479,7 @@ class Translator {
       if (name == "qt-opengl") {
         Notice(v, "", std::string("ARGoS3's GUI is not built here (no Qt): the run is headless") +
                           (v->FirstChildElement("user_functions") ? ", and its Qt user functions are not loaded" : "") +
-                          "; add <osmesa> for frames or <text> for poses");
+                          "; run with --serve PORT to watch it in the browser viewer, or add <osmesa> for frames");
         vis->DeleteChild(v);
       }
     }

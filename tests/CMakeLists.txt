@@ -114,3 +114,9 @@ if(SWARMANOID_PYTHON_EXECUTABLE AND TARGET _swarmanoid)
       "PYTHONPATH=${SWARMANOID_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SWARMANOID_CLI=$<TARGET_FILE:swarmanoid>;SWARMANOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};SWARMANOID_PLUGIN_PATH=${SWARMANOID_PLUGIN_DIR}:${SWARMANOID_TEST_PLUGIN_DIR}")
   endforeach()
 endif()
+
+# The browser viewer: its server with a real WebSocket client, its frames, its recordings
+# (their reader fuzzed), and the page in headless chromium.
+if(TARGET swarmanoid_webview_server)
+  add_subdirectory(webview)
+endif()
