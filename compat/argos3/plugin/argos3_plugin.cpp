@@ -15,7 +15,7 @@ class RobotLinkActuator final : public CRobotLink, public swarmanoid::sim::Simul
     robot_ = &robot;
     simulation_ = &simulation;
     rab_data_size_ = xml.GetInRange<unsigned>("rab_data_size", 10u, 1u, 10u);
-    beacon_ = robot.FindPart<swarmanoid::sim::BeaconPart>();
+    beacon_ = robot.FindPart<swarmanoid::sim::SingleLEDPart>();
     has_beacon_ = beacon_ != nullptr && robot.Type() == "foot-bot";
     if (has_beacon_) beacon_->offset_m = swarmanoid::math::Vector3(0, 0, kArgosBeaconElevation);
   }
@@ -26,7 +26,7 @@ class RobotLinkActuator final : public CRobotLink, public swarmanoid::sim::Simul
   swarmanoid::CCI_Actuator& Interface() override { return *this; }
 
  private:
-  swarmanoid::sim::BeaconPart* beacon_ = nullptr;
+  swarmanoid::sim::SingleLEDPart* beacon_ = nullptr;
 };
 
 }  // namespace
