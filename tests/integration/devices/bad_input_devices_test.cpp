@@ -43,7 +43,7 @@ TEST_CASE("a ground sensor without a floor says how to add one") {
 
 TEST_CASE("bad floors and lights are refused at their line") {
   CHECK_THAT(LoadError(With("", R"(<floor id="f" source="picture"/>)")),
-             ContainsSubstring("test.xml:5: <floor> attribute 'source': expected source color, image or pattern, found \"picture\""));
+             ContainsSubstring("test.xml:5: <floor> attribute 'source': expected source color, image, pattern or loop_functions, found \"picture\""));
   CHECK_THAT(LoadError(With("", R"(<floor id="f" source="color" checkerboard="0.5"/>)")),
              ContainsSubstring("test.xml:5: <floor> attribute 'checkerboard': unknown attribute"));
   CHECK_THAT(LoadError(With("", "<floor id=\"f\" source=\"pattern\">\n<rectangle center=\"0,0\" size=\"0,1\"/></floor>")),
