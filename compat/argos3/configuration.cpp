@@ -25,6 +25,9 @@ class CConfigurationStore {
     return *it->second;
   }
   const std::string& File() const { return m_strFile; }
+  void SetFile(const std::string& str_file) {
+    if (m_strFile != str_file) m_strFile = str_file;
+  }
 
  private:
   const tinyxml2::XMLDocument* m_pcDocument;
@@ -35,21 +38,26 @@ class CConfigurationStore {
 
 namespace {
 
-// The stores of the documents in use. A node's store holds the node objects weakly through
-// this table and strongly through every node copy.
+// The stores of the documents seen, one per document address, kept for the process's life: the
+// nodes a store hands out by reference hold their store, so a store cannot end with its last
+// user's copy, and its document's end is not signalled here. A document later parsed at the
+// same address reuses the store: its nodes are keyed by element address and hold nothing but
+// that address, so a node made for an earlier element at that address is the node of the new
+// one; the file name is the new document's. So the table grows only with distinct addresses.
 std::mutex g_stores_mutex;
-std::map<const tinyxml2::XMLDocument*, std::weak_ptr<CConfigurationStore>>& Stores() {
-  static std::map<const tinyxml2::XMLDocument*, std::weak_ptr<CConfigurationStore>> stores;
-  return stores;
+std::map<const tinyxml2::XMLDocument*, std::shared_ptr<CConfigurationStore>>& Stores() {
+  static auto* stores = new std::map<const tinyxml2::XMLDocument*, std::shared_ptr<CConfigurationStore>>();
+  return *stores;
 }
 
 std::shared_ptr<CConfigurationStore> StoreOf(const tinyxml2::XMLElement* pc_element, const std::string& str_file) {
   const tinyxml2::XMLDocument* doc = pc_element->GetDocument();
   std::lock_guard lock(g_stores_mutex);
   auto& stores = Stores();
-  for (auto it = stores.begin(); it != stores.end();) it = it->second.expired() ? stores.erase(it) : std::next(it);
-  if (auto it = stores.find(doc); it != stores.end())
-    if (auto store = it->second.lock()) return store;
+  if (auto it = stores.find(doc); it != stores.end()) {
+    it->second->SetFile(str_file);
+    return it->second;
+  }
   auto store = std::make_shared<CConfigurationStore>(doc, str_file);
   stores[doc] = store;
   return store;

@@ -41,10 +41,13 @@ void RegisterLibrary(swarmanoid::PluginRegistrar& c_registrar, const std::vector
 
 }  // namespace argos::compat
 
-extern "C" __attribute__((visibility("default"))) inline int swarmanoid_plugin_abi_version() {
+// `used`: emitted in every file that includes this header (one copy per library: they are
+// inline), whatever the optimiser makes of the registrations (clang at -O1 drops an unread
+// static array of their addresses).
+extern "C" __attribute__((visibility("default"), used)) inline int swarmanoid_plugin_abi_version() {
   return ARGOS_SWARMANOID_PLUGIN_ABI;
 }
-extern "C" __attribute__((visibility("default"))) inline void swarmanoid_plugin_register(
+extern "C" __attribute__((visibility("default"), used)) inline void swarmanoid_plugin_register(
     swarmanoid::PluginRegistrar* pc_registrar) {
   ::argos::compat::RegisterLibrary(*pc_registrar, ::argos::compat::LocalRegistrations());
 }
