@@ -1,6 +1,14 @@
 find_package(Catch2 3 REQUIRED)
 include(Catch)
 
+# Precompiled headers for the test executables: Catch2 and the standard headers nearly every test
+# file includes (their parsing was three quarters of a test file's compile time: with them, the
+# tests compile about four times faster, which is most of both builds of the gate).
+set(SWARMANOID_TEST_PCH
+  <catch2/catch_test_macros.hpp> <catch2/catch_approx.hpp> <catch2/matchers/catch_matchers_string.hpp>
+  <catch2/matchers/catch_matchers_floating_point.hpp> <algorithm> <cmath> <filesystem> <fstream> <map>
+  <memory> <string> <vector>)
+
 # Unit tests: common/ and user/behaviors/ driven by hand-made inputs, no simulator.
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 list(FILTER unit_sources EXCLUDE REGEX "/unit/simulator/")
@@ -13,6 +21,7 @@ if(unit_sources)
     target_link_libraries(unit_tests PRIVATE swarmanoid_behaviors)
   endif()
   target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_precompile_headers(unit_tests PRIVATE ${SWARMANOID_TEST_PCH} "${PROJECT_SOURCE_DIR}/common/configuration/config_node.h")
   catch_discover_tests(unit_tests TEST_PREFIX "unit: " DISCOVERY_MODE PRE_TEST)
 endif()
 
@@ -26,6 +35,7 @@ if(simulator_unit_sources)
   add_executable(simulator_unit_tests ${simulator_unit_sources})
   target_link_libraries(simulator_unit_tests PRIVATE swarmanoid_simulator Catch2::Catch2WithMain)
   target_include_directories(simulator_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_precompile_headers(simulator_unit_tests PRIVATE ${SWARMANOID_TEST_PCH} "${PROJECT_SOURCE_DIR}/simulator/simulation.h")
   target_compile_definitions(simulator_unit_tests PRIVATE SWARMANOID_TEST_PLUGIN_DIR="${SWARMANOID_TEST_PLUGIN_DIR}")
   add_dependencies(simulator_unit_tests swarmanoid_all_plugins swarmanoid_test_plugins)
   catch_discover_tests(simulator_unit_tests TEST_PREFIX "unit: " DISCOVERY_MODE PRE_TEST
@@ -55,6 +65,7 @@ if(integration_sources)
   add_executable(integration_tests ${integration_sources})
   target_link_libraries(integration_tests PRIVATE swarmanoid_simulator Catch2::Catch2WithMain)
   target_include_directories(integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_precompile_headers(integration_tests PRIVATE ${SWARMANOID_TEST_PCH} "${PROJECT_SOURCE_DIR}/simulator/simulation.h")
   target_compile_definitions(integration_tests PRIVATE
     SWARMANOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMANOID_BINARY_DIR="${CMAKE_BINARY_DIR}"
