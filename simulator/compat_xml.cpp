@@ -52,6 +52,8 @@ const std::map<std::string, std::string> kMissingDevices = {
      "ARGoS3's perspective camera looks ahead of the robot; swarmanoid's colored_blob_perspective_camera is the "
      "foot-bot's ceiling camera and has no counterpart: use colored_blob_omnidirectional_camera"},
     {"footbot_encoder", "use differential_steering (the wheels' speeds and distances)"},
+    {"proximity", "ARGoS3's generic proximity sensor (its e-puck's) is not mapped: use the robot's own, "
+                  "epuck_proximity or footbot_proximity"},
     {"quadrotor_speed", "use quadrotor_position (position targets) or the eye-bot's eyebot_flight"},
     {"simple_radios", "use range_and_bearing"},
     {"tags", "use leds (and a camera)"},
@@ -360,6 +362,9 @@ class Translator {
       d->SetAttribute("implementation", "default");
     }
     Drop(d, "show_rays", "ARGoS3 GUI-only (draws the rays); ignored");
+    // ARGoS3's foot-bot gripper grips movable boxes and cylinders too, not only robots.
+    if (name == "footbot_gripper" && std::string(section) == "actuators" && !d->Attribute("objects"))
+      d->SetAttribute("objects", true);
     if (name == "leds" && std::string(section) == "actuators")
       Drop(d, "medium", "every robot's LEDs are in the <led> media here (cameras see them); no medium needed");
   }
@@ -376,6 +381,8 @@ class Translator {
     }
     for (const char* section : {"sensors", "actuators"})
       for (XMLElement* d : Children(c->FirstChildElement(section))) DeviceElement(d, section);
+    // The script was written for ARGoS3's robot table: its names are added to swarmanoid's.
+    if (!c->Attribute("api")) c->SetAttribute("api", "argos3");
   }
 
   // --- <physics_engines> ---------------------------------------------------------------------

@@ -45,7 +45,7 @@ if(TARGET argos3core_simulator)
   add_subdirectory(argos3 ${CMAKE_CURRENT_BINARY_DIR}/argos3/build)
   set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${_library_output})
   add_custom_target(swarmanoid_argos3_test_project)
-  add_dependencies(swarmanoid_argos3_test_project test_walker walk_loop_functions swarmanoid_argos3)
+  add_dependencies(swarmanoid_argos3_test_project test_walker walk_loop_functions reset_twice swarmanoid_argos3)
 endif()
 
 # Integration tests: the simulator core with real plugin .so files and real experiment files.
@@ -64,7 +64,8 @@ if(integration_sources)
   add_dependencies(integration_tests swarmanoid_all_plugins swarmanoid_test_plugins swarmanoid)
   if(TARGET swarmanoid_argos3_test_project)
     add_dependencies(integration_tests swarmanoid_argos3_test_project)
-    target_compile_definitions(integration_tests PRIVATE SWARMANOID_ARGOS3_PROJECT_DIR="${CMAKE_CURRENT_BINARY_DIR}/argos3")
+    target_compile_definitions(integration_tests PRIVATE SWARMANOID_ARGOS3_PROJECT_DIR="${CMAKE_CURRENT_BINARY_DIR}/argos3"
+      SWARMANOID_ARGOS3_RESET_TWICE="$<TARGET_FILE:reset_twice>")
   endif()
   catch_discover_tests(integration_tests TEST_PREFIX "integration: "
     DISCOVERY_MODE PRE_TEST

@@ -4,6 +4,7 @@
 
 #include "compat/argos3/robot_context.h"
 #include "compat/argos3/robot_link.h"
+#include "compat/argos3/session.h"
 #include "simulator/simulation.h"
 
 #include <argos3/core/utility/math/rng.h>
@@ -12,11 +13,22 @@ namespace argos::compat {
 
 ControllerAdapter::ControllerAdapter(const SRegistration& registration) : registration_(registration) {}
 
-// The ARGoS3 controller goes before the bridges it points to.
+// The ARGoS3 controller goes before the bridges it points to; during CSimulator::Reset the
+// session keeps them both for the next run's adapter.
 ControllerAdapter::~ControllerAdapter() {
+  if (CSession* session = Keeper(); session && controller_) {
+    session->KeepController(Id(), CSession::SKeptController{std::move(controller_), std::move(sensors_),
+                                                            std::move(actuators_), params_});
+    return;
+  }
   controller_.reset();
   // (the robot link, an actuator, may be gone already)
   if (simulation_) ForgetArgosCategory(simulation_);
+}
+
+CSession* ControllerAdapter::Keeper() const {
+  CSession* session = simulation_ ? CSession::Find(static_cast<const swarmanoid::sim::Simulation*>(simulation_)) : nullptr;
+  return session && session->Keeping() ? session : nullptr;
 }
 
 void ControllerAdapter::Init(const swarmanoid::ConfigNode& params) {
@@ -31,6 +43,35 @@ void ControllerAdapter::Init(const swarmanoid::ConfigNode& params) {
     UseArgosCategory(simulation_, link_->Simulation()->Seed());
   }
   if (!simulation_ && !CRandom::ExistsCategory("argos")) UseArgosCategory(nullptr, Random().Seed());
+
+  // CSimulator::Reset: the ARGoS3 controller of the last run, on this run's devices, is reset.
+  if (CSession* session = Keeper()) {
+    CSession::SKeptController kept;
+    if (session->TakeController(Id(), kept)) {
+      controller_ = std::move(kept.Controller);
+      sensors_ = std::move(kept.Sensors);
+      actuators_ = std::move(kept.Actuators);
+      params_ = kept.Params;
+      std::size_t next_sensor = 0, next_actuator = 0;
+      for (const char* section : {"sensors", "actuators"}) {
+        const auto devices = element.Child(section);
+        if (!devices) continue;
+        const bool sensors = std::string(section) == "sensors";
+        for (const swarmanoid::ConfigNode& d : devices->Children()) {
+          const std::string name = d.Name();
+          if (name == "argos3_robot") continue;
+          const BridgeContext context{*this, name, d, link_};
+          // The same element makes the same bridges, in the same order.
+          if (sensors && next_sensor < sensors_.size() && controller_->HasSensor(name))
+            sensors_[next_sensor++]->Rebind(context);
+          else if (!sensors && next_actuator < actuators_.size() && controller_->HasActuator(name))
+            actuators_[next_actuator++]->Rebind(context);
+        }
+      }
+      Reset();
+      return;
+    }
+  }
 
   // A bridge for each device of the XML that the layer knows; others are the robot's
   // swarmanoid devices that no ARGoS3 interface reaches.
@@ -79,7 +120,7 @@ void ControllerAdapter::Reset() {
 }
 
 void ControllerAdapter::Destroy() {
-  if (!controller_) return;
+  if (!controller_ || Keeper()) return;  // ARGoS3's Reset does not destroy its controllers
   const CRobotContext context(Id());
   controller_->Destroy();
 }

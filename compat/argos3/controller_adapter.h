@@ -16,6 +16,7 @@
 namespace argos::compat {
 
 class CRobotLink;
+class CSession;
 
 class ControllerAdapter final : public swarmanoid::CCI_Controller {
  public:
@@ -34,6 +35,8 @@ class ControllerAdapter final : public swarmanoid::CCI_Controller {
 
  private:
   void Sense();
+  // The session keeping ARGoS3 objects across a CSimulator::Reset (nullptr: none is).
+  CSession* Keeper() const;
 
   SRegistration registration_;
   std::unique_ptr<argos::CCI_Controller> controller_;

@@ -60,21 +60,23 @@ sw::Color ToSwarmanoid(const CColor& c) { return {c.GetRed(), c.GetGreen(), c.Ge
 template <typename TArgos, typename TSwarmanoid>
 class BridgedSensor : public TArgos, public SensorBridge {
  public:
-  explicit BridgedSensor(const BridgeContext& context) : source_(context.host.GetSensor<TSwarmanoid>(context.name)) {
-    this->m_bEnabled = source_.IsEnabled();
-  }
+  explicit BridgedSensor(const BridgeContext& context) { BridgedSensor::Rebind(context); }
   CCI_Sensor& Sensor() override { return *this; }
+  void Rebind(const BridgeContext& context) override {
+    source_ = &context.host.GetSensor<TSwarmanoid>(context.name);
+    this->m_bEnabled = source_->IsEnabled();
+  }
   void Enable() override {
     TArgos::Enable();
-    source_.Enable();
+    source_->Enable();
   }
   void Disable() override {
     TArgos::Disable();
-    source_.Disable();
+    source_->Disable();
   }
 
  protected:
-  TSwarmanoid& source_;
+  TSwarmanoid* source_ = nullptr;
 };
 
 // Rings of values with their angles (proximity, light).
@@ -83,7 +85,7 @@ class RingSensor final : public BridgedSensor<TArgos, TSwarmanoid> {
  public:
   using BridgedSensor<TArgos, TSwarmanoid>::BridgedSensor;
   void Sense() override {
-    const auto& in = this->source_.GetReadings();
+    const auto& in = this->source_->GetReadings();
     this->m_tReadings.resize(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) {
       this->m_tReadings[i].Value = in[i].value;
@@ -98,7 +100,7 @@ class GroundSensor final : public BridgedSensor<TArgos, TSwarmanoid> {
  public:
   using BridgedSensor<TArgos, TSwarmanoid>::BridgedSensor;
   void Sense() override {
-    const auto& in = this->source_.GetReadings();
+    const auto& in = this->source_->GetReadings();
     this->m_tReadings.resize(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) {
       this->m_tReadings[i].Value = in[i].value;
@@ -112,7 +114,7 @@ class OmnidirectionalCamera final
  public:
   using BridgedSensor::BridgedSensor;
   void Sense() override {
-    const auto& in = source_.GetBlobs();
+    const auto& in = source_->GetBlobs();
     // The blobs live here; the list points at them (ARGoS3's readings are a list of pointers).
     blobs_.resize(in.size());
     m_sReadings.BlobList.resize(in.size());
@@ -120,7 +122,7 @@ class OmnidirectionalCamera final
       blobs_[i] = SBlob(ToArgos(in[i].color), Angle(in[i].angle), in[i].distance_m * kCentimetres);
       m_sReadings.BlobList[i] = &blobs_[i];
     }
-    if (source_.IsEnabled()) ++m_sReadings.Counter;
+    if (source_->IsEnabled()) ++m_sReadings.Counter;
   }
 
  private:
@@ -131,7 +133,7 @@ class RangeAndBearingSensor final : public BridgedSensor<CCI_RangeAndBearingSens
  public:
   RangeAndBearingSensor(const BridgeContext& context, unsigned payload) : BridgedSensor(context), payload_(payload) {}
   void Sense() override {
-    const auto& in = source_.GetPackets();
+    const auto& in = source_->GetPackets();
     m_tReadings.resize(in.size());
     for (std::size_t i = 0; i < in.size(); ++i) {
       SPacket& p = m_tReadings[i];
@@ -150,7 +152,7 @@ class PositioningSensor final : public BridgedSensor<CCI_PositioningSensor, sw::
  public:
   using BridgedSensor::BridgedSensor;
   void Sense() override {
-    const auto& in = source_.GetReading();
+    const auto& in = source_->GetReading();
     m_sReading.Position.Set(in.position_m.x(), in.position_m.y(), in.position_m.z());
     m_sReading.Orientation.Set(in.orientation.w(), in.orientation.x(), in.orientation.y(), in.orientation.z());
   }
@@ -161,7 +163,7 @@ class DifferentialSteeringSensor final
  public:
   using BridgedSensor::BridgedSensor;
   void Sense() override {
-    const auto& in = source_.GetReading();
+    const auto& in = source_->GetReading();
     m_sReading.VelocityLeftWheel = in.velocity_left_cm_s;
     m_sReading.VelocityRightWheel = in.velocity_right_cm_s;
     m_sReading.CoveredDistanceLeftWheel = in.distance_left_cm;
@@ -174,7 +176,7 @@ class BatterySensor final : public BridgedSensor<CCI_BatterySensor, sw::CCI_Batt
  public:
   using BridgedSensor::BridgedSensor;
   void Sense() override {
-    const auto& in = source_.GetReading();
+    const auto& in = source_->GetReading();
     m_sReading.AvailableCharge = in.available_charge;
     m_sReading.TimeLeft = in.time_left_s < 0 ? std::numeric_limits<Real>::infinity() : in.time_left_s;
   }
@@ -183,7 +185,7 @@ class BatterySensor final : public BridgedSensor<CCI_BatterySensor, sw::CCI_Batt
 class TurretEncoder final : public BridgedSensor<CCI_FootBotTurretEncoderSensor, sw::CCI_FootBotTurretEncoderSensor> {
  public:
   using BridgedSensor::BridgedSensor;
-  void Sense() override { m_cRotation = Angle(source_.GetRotation()); }
+  void Sense() override { m_cRotation = Angle(source_->GetRotation()); }
 };
 
 // --- Actuators -------------------------------------------------------------------------------
@@ -191,32 +193,39 @@ class TurretEncoder final : public BridgedSensor<CCI_FootBotTurretEncoderSensor,
 class DifferentialSteering final : public CCI_DifferentialSteeringActuator, public ActuatorBridge {
  public:
   explicit DifferentialSteering(const BridgeContext& c)
-      : target_(c.host.GetActuator<sw::CCI_DifferentialSteeringActuator>(c.name)) {}
+      : target_(&c.host.GetActuator<sw::CCI_DifferentialSteeringActuator>(c.name)) {}
   CCI_Actuator& Actuator() override { return *this; }
-  void SetLinearVelocity(Real left, Real right) override { target_.SetLinearVelocity(left, right); }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_DifferentialSteeringActuator>(c.name);
+  }
+  void SetLinearVelocity(Real left, Real right) override { target_->SetLinearVelocity(left, right); }
 
  private:
-  sw::CCI_DifferentialSteeringActuator& target_;
+  sw::CCI_DifferentialSteeringActuator* target_;
 };
 
 // The robot's LED ring, then (foot-bot) its beacon: ARGoS3's LED 12.
 class LEDs final : public CCI_LEDsActuator, public ActuatorBridge {
  public:
   explicit LEDs(const BridgeContext& c)
-      : target_(c.host.GetActuator<sw::CCI_LEDsActuator>(c.name)), link_(c.link), ring_(target_.NumLEDs()) {
+      : target_(&c.host.GetActuator<sw::CCI_LEDsActuator>(c.name)), link_(c.link), ring_(target_->NumLEDs()) {
     m_tSettings.assign(ring_ + (link_ && link_->HasBeacon() ? 1 : 0), CColor::BLACK);
   }
   CCI_Actuator& Actuator() override { return *this; }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_LEDsActuator>(c.name);
+    link_ = c.link;
+  }
   void SetSingleColor(UInt32 index, const CColor& color) override {
     CCI_LEDsActuator::SetSingleColor(index, color);
     if (index < ring_)
-      target_.SetSingleColor(index, ToSwarmanoid(color));
+      target_->SetSingleColor(index, ToSwarmanoid(color));
     else
       link_->SetBeacon(ToSwarmanoid(color));
   }
 
  private:
-  sw::CCI_LEDsActuator& target_;
+  sw::CCI_LEDsActuator* target_;
   CRobotLink* link_;
   std::size_t ring_;
 };
@@ -224,10 +233,13 @@ class LEDs final : public CCI_LEDsActuator, public ActuatorBridge {
 class RangeAndBearingActuator final : public CCI_RangeAndBearingActuator, public ActuatorBridge {
  public:
   RangeAndBearingActuator(const BridgeContext& c, unsigned payload)
-      : target_(c.host.GetActuator<sw::CCI_RangeAndBearingActuator>(c.name)) {
+      : target_(&c.host.GetActuator<sw::CCI_RangeAndBearingActuator>(c.name)) {
     m_cData.Resize(payload, 0);
   }
   CCI_Actuator& Actuator() override { return *this; }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_RangeAndBearingActuator>(c.name);
+  }
   void SetData(const CByteArray& data) override {
     CCI_RangeAndBearingActuator::SetData(data);
     Push();
@@ -245,45 +257,51 @@ class RangeAndBearingActuator final : public CCI_RangeAndBearingActuator, public
   void Push() {
     sw::RangeAndBearingPayload payload{};
     for (std::size_t i = 0; i < m_cData.Size(); ++i) payload[i] = m_cData[i];
-    target_.SetData(payload);
+    target_->SetData(payload);
   }
-  sw::CCI_RangeAndBearingActuator& target_;
+  sw::CCI_RangeAndBearingActuator* target_;
 };
 
 // ARGoS3: unlocked at aperture 0, locked at +-90 degrees.
 class Gripper final : public CCI_FootBotGripperActuator, public ActuatorBridge {
  public:
-  explicit Gripper(const BridgeContext& c) : target_(c.host.GetActuator<sw::CCI_FootBotGripperActuator>(c.name)) {}
+  explicit Gripper(const BridgeContext& c) : target_(&c.host.GetActuator<sw::CCI_FootBotGripperActuator>(c.name)) {}
   CCI_Actuator& Actuator() override { return *this; }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_FootBotGripperActuator>(c.name);
+  }
   void SetAperture(const CRadians& aperture) override {
     CCI_FootBotGripperActuator::SetAperture(aperture);
     if (aperture.GetAbsoluteValue() > 1e-6)
-      target_.Lock();
+      target_->Lock();
     else
-      target_.Unlock();
+      target_->Unlock();
   }
 
  private:
-  sw::CCI_FootBotGripperActuator& target_;
+  sw::CCI_FootBotGripperActuator* target_;
 };
 
 class Turret final : public CCI_FootBotTurretActuator, public ActuatorBridge {
  public:
-  explicit Turret(const BridgeContext& c) : target_(c.host.GetActuator<sw::CCI_FootBotTurretActuator>(c.name)) {}
+  explicit Turret(const BridgeContext& c) : target_(&c.host.GetActuator<sw::CCI_FootBotTurretActuator>(c.name)) {}
   CCI_Actuator& Actuator() override { return *this; }
-  void SetRotation(const CRadians& angle) override { target_.SetRotation(sw::math::Radians(angle.GetValue())); }
-  void SetRotationSpeed(SInt32 speed) override { target_.SetRotationSpeed(static_cast<double>(speed)); }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_FootBotTurretActuator>(c.name);
+  }
+  void SetRotation(const CRadians& angle) override { target_->SetRotation(sw::math::Radians(angle.GetValue())); }
+  void SetRotationSpeed(SInt32 speed) override { target_->SetRotationSpeed(static_cast<double>(speed)); }
   void SetMode(ETurretModes mode) override {
     switch (mode) {
       case MODE_OFF:
-      case MODE_PASSIVE: target_.SetPassive(); break;
-      case MODE_SPEED_CONTROL: target_.SetRotationSpeed(0.0); break;
-      case MODE_POSITION_CONTROL: target_.SetRotation(target_.GetRotation()); break;
+      case MODE_PASSIVE: target_->SetPassive(); break;
+      case MODE_SPEED_CONTROL: target_->SetRotationSpeed(0.0); break;
+      case MODE_POSITION_CONTROL: target_->SetRotation(target_->GetRotation()); break;
     }
   }
 
  private:
-  sw::CCI_FootBotTurretActuator& target_;
+  sw::CCI_FootBotTurretActuator* target_;
 };
 
 // ARGoS3's position controller of a flying robot on swarmanoid's eye-bot flight actuator.
@@ -291,23 +309,27 @@ class Turret final : public CCI_FootBotTurretActuator, public ActuatorBridge {
 class QuadRotorPosition final : public CCI_QuadRotorPositionActuator, public ActuatorBridge {
  public:
   explicit QuadRotorPosition(const BridgeContext& c)
-      : target_(c.host.GetActuator<sw::CCI_EyeBotFlightActuator>(c.name)), link_(c.link) {}
+      : target_(&c.host.GetActuator<sw::CCI_EyeBotFlightActuator>(c.name)), link_(c.link) {}
   CCI_Actuator& Actuator() override { return *this; }
+  void Rebind(const BridgeContext& c) override {
+    target_ = &c.host.GetActuator<sw::CCI_EyeBotFlightActuator>(c.name);
+    link_ = c.link;
+  }
   void SetAbsolutePosition(const CVector3& p) override {
-    target_.SetTargetPosition(sw::math::Vector3(p.GetX(), p.GetY(), p.GetZ()));
+    target_->SetTargetPosition(sw::math::Vector3(p.GetX(), p.GetY(), p.GetZ()));
   }
   void SetRelativePosition(const CVector3& p) override {
     const sw::math::Vector3 here = link_ && link_->Robot() ? link_->Robot()->body.position : sw::math::Vector3::Zero();
-    target_.SetTargetPosition(here + sw::math::Vector3(p.GetX(), p.GetY(), p.GetZ()));
+    target_->SetTargetPosition(here + sw::math::Vector3(p.GetX(), p.GetY(), p.GetZ()));
   }
-  void SetAbsoluteYaw(const CRadians& yaw) override { target_.SetTargetYaw(sw::math::Radians(yaw.GetValue())); }
+  void SetAbsoluteYaw(const CRadians& yaw) override { target_->SetTargetYaw(sw::math::Radians(yaw.GetValue())); }
   void SetRelativeYaw(const CRadians& yaw) override {
     const double here = link_ && link_->Robot() ? link_->Robot()->body.yaw.Value() : 0.0;
-    target_.SetTargetYaw(sw::math::Radians(here + yaw.GetValue()));
+    target_->SetTargetYaw(sw::math::Radians(here + yaw.GetValue()));
   }
 
  private:
-  sw::CCI_EyeBotFlightActuator& target_;
+  sw::CCI_EyeBotFlightActuator* target_;
   CRobotLink* link_;
 };
 

@@ -17,20 +17,6 @@ namespace argos::compat {
 
 class CRobotLink;
 
-class SensorBridge {
- public:
-  virtual ~SensorBridge();
-  virtual CCI_Sensor& Sensor() = 0;
-  // Before each control step: the swarmanoid readings into the ARGoS3 object.
-  virtual void Sense() = 0;
-};
-
-class ActuatorBridge {
- public:
-  virtual ~ActuatorBridge();
-  virtual CCI_Actuator& Actuator() = 0;
-};
-
 // What a bridge is made from: the swarmanoid controller hosting the ARGoS3 one (its devices
 // by name), the device's XML element, the robot link (nullptr when absent).
 struct BridgeContext {
@@ -38,6 +24,24 @@ struct BridgeContext {
   const std::string& name;
   const swarmanoid::ConfigNode& xml;
   CRobotLink* link;
+};
+
+class SensorBridge {
+ public:
+  virtual ~SensorBridge();
+  virtual CCI_Sensor& Sensor() = 0;
+  // Before each control step: the swarmanoid readings into the ARGoS3 object.
+  virtual void Sense() = 0;
+  // Onto the swarmanoid devices of another run of the same robot (CSimulator::Reset).
+  virtual void Rebind(const BridgeContext& context) = 0;
+};
+
+class ActuatorBridge {
+ public:
+  virtual ~ActuatorBridge();
+  virtual CCI_Actuator& Actuator() = 0;
+  // Onto the swarmanoid devices of another run of the same robot (CSimulator::Reset).
+  virtual void Rebind(const BridgeContext& context) = 0;
 };
 
 // nullptr when the layer has no ARGoS3 interface for that device.

@@ -85,6 +85,11 @@ LoopFunctionsAdapter::LoopFunctionsAdapter(const SRegistration& registration) : 
 
 LoopFunctionsAdapter::~LoopFunctionsAdapter() {
   if (session_) session_->SetLoopFunctions(nullptr);
+  // CSimulator::Reset: the session keeps them for the next run's adapter.
+  if (session_ && session_->Keeping()) {
+    session_->KeepLoopFunctions(std::move(loop_functions_));
+    return;
+  }
   loop_functions_.reset();
   // `swarmanoid run`'s session ends with its loop functions; the embedding ends its own.
   if (session_ && !embedded_) {
@@ -101,7 +106,13 @@ void LoopFunctionsAdapter::Init(const swarmanoid::ConfigNode& xml, swarmanoid::s
   session_ = &session;
   embedded_ = simulator.GetEmbeddedSimulation() == &simulation;
   simulator.Attach(&session);
-  loop_functions_.reset(static_cast<CLoopFunctions*>(registration_.Maker()));
+  // After CSimulator::Reset, the same object is reset (ARGoS3 does not make it again).
+  bool again = false;
+  if (session.Keeping()) {
+    loop_functions_ = session.TakeLoopFunctions();
+    again = loop_functions_ != nullptr;
+  }
+  if (!again) loop_functions_.reset(static_cast<CLoopFunctions*>(registration_.Maker()));
   session.SetLoopFunctions(loop_functions_.get());
   // <floor source="loop_functions">: ground sensors ask GetFloorColor, from any thread.
   if (swarmanoid::sim::FloorPart* floor = simulation.GetSpace().Floor(); floor && !floor->color_at) {
@@ -113,7 +124,10 @@ void LoopFunctionsAdapter::Init(const swarmanoid::ConfigNode& xml, swarmanoid::s
   }
   node_ = CConfigurationNode::Of(xml.Element(), xml.File());
   InOutputFolder in_output(simulation);
-  loop_functions_->Init(node_);
+  if (again)
+    loop_functions_->Reset();
+  else
+    loop_functions_->Init(node_);
 }
 
 void LoopFunctionsAdapter::Reset() {
@@ -131,6 +145,7 @@ void LoopFunctionsAdapter::PostStep() {
 bool LoopFunctionsAdapter::IsExperimentFinished() { return loop_functions_->IsExperimentFinished(); }
 
 void LoopFunctionsAdapter::Destroy() {
+  if (session_ && session_->Keeping()) return;  // ARGoS3's Reset neither ends nor destroys them
   InOutputFolder in_output(*simulation_);
   loop_functions_->PostExperiment();
   loop_functions_->Destroy();

@@ -38,6 +38,12 @@ CSession& CSession::Of(sw::sim::Simulation& simulation) {
   return *slot;
 }
 
+CSession* CSession::Find(const sw::sim::Simulation* simulation) {
+  std::lock_guard lock(g_sessions_mutex);
+  auto it = Sessions().find(simulation);
+  return it == Sessions().end() ? nullptr : it->second.get();
+}
+
 void CSession::End(const sw::sim::Simulation* simulation) {
   std::unique_ptr<CSession> ended;
   std::lock_guard lock(g_sessions_mutex);
@@ -63,6 +69,22 @@ CSession::CSession(sw::sim::Simulation& simulation) : simulation_(simulation), s
 }
 
 CSession::~CSession() = default;
+
+bool CSession::TakeController(const std::string& robot_id, SKeptController& kept) {
+  auto it = kept_controllers_.find(robot_id);
+  if (it == kept_controllers_.end()) return false;
+  kept = std::move(it->second);
+  kept_controllers_.erase(it);
+  return true;
+}
+
+// The ARGoS3 controller goes before the bridges it points to.
+void CSession::EndKeeping() {
+  keeping_ = false;
+  for (auto& [id, kept] : kept_controllers_) kept.Controller.reset();
+  kept_controllers_.clear();
+  kept_loop_functions_.reset();
+}
 
 // The ARGoS3 class of each swarmanoid entity type.
 void CSession::Wrap(sw::sim::Entity& e) {

@@ -2,12 +2,16 @@
 // A session: what the ARGoS3 layer keeps for one swarmanoid Simulation run with ARGoS3 loop
 // functions or embedded through CSimulator: the space as ARGoS3 code sees it (CSpace, a
 // wrapper per entity), the loop functions, and the ARGoS3 floor.
+#include <argos3/core/control_interface/ci_controller.h>
 #include <argos3/core/simulator/loop_functions.h>
 #include <argos3/core/simulator/space/space.h>
 
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include "compat/argos3/device_bridges.h"
 
 namespace swarmanoid::sim {
 class Entity;
@@ -22,6 +26,8 @@ class CSession {
  public:
   // The session of `simulation`, made (with a wrapper for each of its entities) on first use.
   static CSession& Of(swarmanoid::sim::Simulation& simulation);
+  // The session of `simulation` if it has one (nullptr: none), without making one.
+  static CSession* Find(const swarmanoid::sim::Simulation* simulation);
   // Ends it (the simulation is going away, or gone).
   static void End(const swarmanoid::sim::Simulation* simulation);
   // The session whose simulation owns `entity` (nullptr: none).
@@ -47,6 +53,27 @@ class CSession {
   // The ARGoS3 controller of a robot's swarmanoid controller (nullptr when it is not one).
   static ControllerAdapter* AdapterOf(const swarmanoid::sim::Entity& robot);
 
+  // ARGoS3's CSimulator::Reset resets the objects it made (controllers' and loop functions'
+  // Reset), it does not make them again: programs keep pointers to them across resets (the
+  // examples' MPGA keeps its loop functions and, through them, a controller). While the
+  // embedding resets its simulation (which makes its swarmanoid objects again), the adapters
+  // going away leave their ARGoS3 objects here and the new adapters take them back.
+  struct SKeptController {
+    std::unique_ptr<argos::CCI_Controller> Controller;
+    std::vector<std::unique_ptr<SensorBridge>> Sensors;
+    std::vector<std::unique_ptr<ActuatorBridge>> Actuators;
+    TConfigurationNode Params;
+  };
+  void BeginKeeping() { keeping_ = true; }
+  // Ends it; what no adapter took back is destroyed.
+  void EndKeeping();
+  bool Keeping() const { return keeping_; }
+  void KeepController(const std::string& robot_id, SKeptController kept) { kept_controllers_[robot_id] = std::move(kept); }
+  // false when nothing was kept for that robot.
+  bool TakeController(const std::string& robot_id, SKeptController& kept);
+  void KeepLoopFunctions(std::unique_ptr<CLoopFunctions> loop_functions) { kept_loop_functions_ = std::move(loop_functions); }
+  std::unique_ptr<CLoopFunctions> TakeLoopFunctions() { return std::move(kept_loop_functions_); }
+
  private:
   void Wrap(swarmanoid::sim::Entity& entity);
   void Index(CEntity& wrapper, const std::string& type);
@@ -56,6 +83,9 @@ class CSession {
   CLoopFunctions* loop_functions_ = nullptr;
   std::vector<std::unique_ptr<CEntity>> wrappers_;
   std::map<const swarmanoid::sim::Entity*, CEntity*> by_entity_;
+  bool keeping_ = false;
+  std::map<std::string, SKeptController> kept_controllers_;
+  std::unique_ptr<CLoopFunctions> kept_loop_functions_;
 };
 
 }  // namespace argos::compat

@@ -101,9 +101,27 @@ bool CSimulator::IsExperimentFinished() const {
 
 void CSimulator::Reset() { Reset(GetRandomSeed()); }
 
+// As ARGoS3: the "argos" random category is re-seeded (every generator in it starts again
+// from the new seed), the controllers and loop functions are reset (Reset, not made again:
+// pointers to them stay valid), everything else is as a fresh load with that seed, which is
+// what swarmanoid's Simulation::Reset makes.
 void CSimulator::Reset(UInt32 un_new_random_seed) {
-  (void)un_new_random_seed;
-  THROW_ARGOSEXCEPTION("Reset: not available in this build");
+  swarmanoid::sim::Simulation* sim = GetEmbeddedSimulation();
+  if (!sim) THROW_ARGOSEXCEPTION("Reset: no experiment is loaded (call LoadExperiment first)");
+  m_unSeed = un_new_random_seed;
+  m_bSeedSet = true;
+  compat::CSession& session = compat::CSession::Of(*sim);
+  if (CRandom::ExistsCategory("argos")) CRandom::SetSeedOf("argos", m_unSeed);
+  session.BeginKeeping();
+  try {
+    sim->Reset(m_unSeed);
+  } catch (const std::exception& e) {
+    session.EndKeeping();
+    THROW_ARGOSEXCEPTION("Reset(" << m_unSeed << "): " << e.what());
+  }
+  session.EndKeeping();
+  Attach(&session);
+  m_bTerminated = false;
 }
 
 void CSimulator::Destroy() {

@@ -15,3 +15,4 @@ link_libraries(${ARGOS_LDFLAGS})
 
 add_subdirectory(controllers)
 add_subdirectory(loop_functions)
+add_subdirectory(embedding)

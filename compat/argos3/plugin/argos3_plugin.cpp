@@ -1,9 +1,12 @@
 // libswarmanoid_argos3: the core plugin of the ARGoS3 layer. It registers the <argos3_robot>
 // actuator (compat/argos3/robot_link.h) and loads the layer (libargos3core_simulator) at
 // start, so that ARGoS3 libraries find it loaded.
+#include <memory>
+
 #include "compat/argos3/robot_link.h"
 #include "simulator/entity.h"
 #include "simulator/plugin_kinds.h"
+#include "simulator/simulation.h"
 
 namespace argos::compat {
 namespace {
@@ -29,8 +32,35 @@ class RobotLinkActuator final : public CRobotLink, public swarmanoid::sim::Simul
   swarmanoid::sim::SingleLEDPart* beacon_ = nullptr;
 };
 
+// ARGoS3's <quadrotor_position> actuator of the eye-bot: swarmanoid's eyebot_flight (position
+// targets), under ARGoS3's element name, so that the ARGoS3 controller's device of that name
+// reaches it (the layer's bridge speaks to its interface).
+class QuadRotorPositionActuator final : public swarmanoid::sim::SimulatedActuator {
+ public:
+  void Attach(swarmanoid::sim::Entity& robot, swarmanoid::sim::Simulation& simulation,
+              const swarmanoid::ConfigNode& xml) override {
+    flight_ = simulation.Registry().Create<swarmanoid::sim::SimulatedActuator>("actuator", "eyebot_flight:default");
+    flight_->Attach(robot, simulation, xml);
+  }
+  void Update() override { flight_->Update(); }
+  void Reset() override { flight_->Reset(); }
+  swarmanoid::CCI_Actuator& Interface() override { return flight_->Interface(); }
+
+ private:
+  std::unique_ptr<swarmanoid::sim::SimulatedActuator> flight_;
+};
+
 }  // namespace
 }  // namespace argos::compat
+
+SWARMANOID_REGISTER_ACTUATOR(argos::compat::QuadRotorPositionActuator,
+                             {.name = "quadrotor_position:default",
+                              .short_description = "ARGoS3's eye-bot position actuator: eyebot_flight under ARGoS3's name",
+                              .long_description = "For ARGoS3 controllers (CCI_QuadRotorPositionActuator): absolute and "
+                                                  "relative position and yaw targets, flown by eyebot_flight with its "
+                                                  "default limits.",
+                              .author = "swarmanoid",
+                              .robots = {"eye-bot"}})
 
 SWARMANOID_REGISTER_ACTUATOR(argos::compat::RobotLinkActuator,
                              {.name = "argos3_robot:default",

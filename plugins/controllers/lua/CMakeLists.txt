@@ -18,7 +18,8 @@ add_library(swarmanoid_lua_behaviors STATIC
   lua_robot.cpp
   lua_toolkit.cpp
   lua_behavior.cpp
-  lua_controller.cpp)
+  lua_controller.cpp
+  lua_argos3.cpp)
 # The robots' bindings live in their homes (plugins/robots/<robot>/lua_<robot>.cpp); the list of
 # robots says which to compile, and the generated list tells lua_robot.cpp their names.
 include(${PROJECT_SOURCE_DIR}/cmake/robots.cmake)

@@ -1,5 +1,6 @@
 #include "plugins/controllers/lua/lua_controller.h"
 
+#include "plugins/controllers/lua/lua_argos3.h"
 #include "plugins/controllers/lua/lua_robot.h"
 #include "plugins/controllers/lua/lua_toolkit.h"
 
@@ -14,7 +15,10 @@ LuaController::~LuaController() {
 std::vector<ParameterSpec> LuaController::DeclaredParameters() {
   return {{"script", "string", "", "",
            "the Lua script (an attribute of the controller element, relative to the working directory, then "
-           "to the XML file's folder)"}};
+           "to the XML file's folder)"},
+          {"api", "string", "swarmanoid", "",
+           "the names the script uses: swarmanoid's, or argos3 (ARGoS3's Lua API on top: robot.leds.set_all_colors, "
+           "robot.range_and_bearing, ARGoS3's robot.random; the translation of an ARGoS3 file sets it)"}};
 }
 
 const RobotBinding& LuaController::DetectKind() const {
@@ -63,6 +67,14 @@ void LuaController::Init(const ConfigNode& params) {
     where.Fail(e.what(), "script");
   }
 
+  bool argos3 = false;
+  if (element.Valid() && element.Has("api")) {
+    const std::string api = element.GetText("api");
+    if (api != "swarmanoid" && api != "argos3")
+      element.Fail("expected api=\"swarmanoid\" or api=\"argos3\", found \"" + api + "\"", "api");
+    argos3 = api == "argos3";
+  }
+
   const RobotBinding& kind = DetectKind();
   state_ = kind.make_state(*this);
   context_ = std::make_unique<Context>(kind, Id());
@@ -73,6 +85,7 @@ void LuaController::Init(const ConfigNode& params) {
         InstallToolkit(*context_, params, HasPlugins() ? &Plugins() : nullptr);
       },
       "set-up");
+  if (argos3) InstallArgos3Api(*context_);
   context_->RunFile(path);
   context_->CallIfDefined("init", 0);
   // Devices are ready in init(): what it asked for (a camera enabled, LEDs) reaches the

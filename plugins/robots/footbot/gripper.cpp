@@ -9,6 +9,10 @@
 //              jaws                 gripped when | distance(jaws, ring's axis) - ring radius |
 //   (robot) ----o  )  (ring)                      <= reach, and the ring spans the jaws' height
 //
+// With objects="true" (ARGoS3's gripper, set by the translation of an ARGoS3 file), a movable
+// cylinder or box that is no robot is gripped too when its side passes within `reach` of the
+// jaws at their height.
+//
 // It then holds it (GripperLinkPart::gripped) until unlocked or opened: the engine makes the
 // two one compound body. The sensor reports the aperture, whether this gripper holds
 // something, and whether another robot's gripper holds this robot. Its noise_std_dev (rad)
@@ -36,6 +40,7 @@ class GripperActuator final : public CCI_FootBotGripperActuator, public sim::Sim
     state_ = &RequirePart<GripperStatePart>(robot, "gripper");
     turret_ = robot.FindPart<sim::GripperMountPart>();
     reach_ = xml.GetInRange<double>("reach", kGripperReach, 0.0, 0.5);
+    objects_ = xml.Get<bool>("objects", false);
   }
 
   void Update() override {
@@ -66,10 +71,17 @@ class GripperActuator final : public CCI_FootBotGripperActuator, public sim::Sim
       if (r.entity == robot_->Index()) continue;
       sim::Entity& other = *entities[r.entity];
       const auto* ring = other.FindPart<sim::GrippingRingPart>();
-      if (!ring) continue;
       const double base = other.body.position.z();
-      if (jaws_z < base + ring->z_bottom_m || jaws_z > base + ring->z_top_m) continue;
-      const double gap = std::abs((jaws - other.body.position.head<2>()).norm() - ring->radius_m);
+      double gap;
+      if (ring) {
+        if (jaws_z < base + ring->z_bottom_m || jaws_z > base + ring->z_top_m) continue;
+        gap = std::abs((jaws - other.body.position.head<2>()).norm() - ring->radius_m);
+      } else if (objects_ && other.body.movable && other.body.solid && !other.IsRobot()) {
+        if (jaws_z < base || jaws_z > base + other.body.shape.Height()) continue;
+        gap = GapToSide(other.body, jaws);
+      } else {
+        continue;
+      }
       if (gap <= best_gap) {
         // Ties go to the lower entity index (candidates come in grid order).
         if (gap == best_gap && best && best->Index() < other.Index()) continue;
@@ -80,12 +92,23 @@ class GripperActuator final : public CCI_FootBotGripperActuator, public sim::Sim
     return best;
   }
 
+  // Distance from a point outside a body to its side (0 inside it), in the plane.
+  static double GapToSide(const sim::BodyPart& body, const math::Vector2& p) {
+    const math::Vector2 d = p - body.position.head<2>();
+    if (body.shape.kind == sim::Shape::Kind::kCylinder) return std::max(0.0, d.norm() - body.shape.radius);
+    // In the box's frame: how far outside its half-extents.
+    const double x = std::abs(body.cos_yaw * d.x() + body.sin_yaw * d.y()) - body.shape.size.x() / 2;
+    const double y = std::abs(-body.sin_yaw * d.x() + body.cos_yaw * d.y()) - body.shape.size.y() / 2;
+    return std::hypot(std::max(x, 0.0), std::max(y, 0.0));
+  }
+
   const sim::Entity* robot_ = nullptr;
   const sim::Space* space_ = nullptr;
   sim::GripperLinkPart* link_ = nullptr;
   GripperStatePart* state_ = nullptr;
   const sim::GripperMountPart* turret_ = nullptr;
   double reach_ = kGripperReach;
+  bool objects_ = false;
   std::vector<std::uint32_t> candidates_;
 };
 
@@ -147,7 +170,10 @@ SWARMANOID_REGISTER_ACTUATOR(swarmanoid::plugins::footbot::GripperActuator,
                                                   "makes one compound body of the two until the gripper opens.",
                               .author = "swarmanoid",
                               .parameters = {{"reach", "double", "0.02", "m",
-                                              "largest gap between the jaws and a ring that still grips it"}},
+                                              "largest gap between the jaws and a ring that still grips it"},
+                                             {"objects", "bool", "false", "",
+                                              "movable cylinders and boxes (not robots) are gripped by their side "
+                                              "too, as ARGoS3's gripper grips them"}},
                               .robots = {"foot-bot"}})
 SWARMANOID_REGISTER_SENSOR(swarmanoid::plugins::footbot::GripperSensor,
                            {.name = "footbot_gripper:default",

@@ -231,6 +231,86 @@ TEST_CASE("ARGoS3 layer: argos3 -c FILE runs an ARGoS3 experiment from the proje
   CHECK_THAT(output, ContainsSubstring("argos3 needs -c FILE"));
 }
 
+// An ARGoS3 file whose foot-bots run a Lua script of ARGoS3's style.
+std::string Argos3LuaFile(const std::string& script, const std::string& length = "100") {
+  return "<?xml version=\"1.0\" ?>\n<argos-configuration>\n"
+         "<framework><experiment length=\"" + length + "\" ticks_per_second=\"10\" random_seed=\"3\" /></framework>\n"
+         "<controllers>\n<lua_controller id=\"lua\">\n"
+         "<actuators><differential_steering implementation=\"default\" /><leds implementation=\"default\" medium=\"leds\" />"
+         "<range_and_bearing implementation=\"default\" /></actuators>\n"
+         "<sensors><footbot_proximity implementation=\"default\" show_rays=\"true\" />"
+         "<range_and_bearing implementation=\"medium\" medium=\"rab\" /></sensors>\n"
+         "<params script=\"" + std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/lua/" + script + "\" />\n"
+         "</lua_controller>\n</controllers>\n"
+         "<arena size=\"2,2,1\" center=\"0,0,0.5\">\n"
+         "<box id=\"wall_east\" size=\"0.1,2,0.5\" movable=\"false\"><body position=\"0.9,0,0\" orientation=\"0,0,0\" /></box>\n"
+         "<foot-bot id=\"fb0\"><body position=\"0,0,0\" orientation=\"0,0,0\" /><controller config=\"lua\" /></foot-bot>\n"
+         "<foot-bot id=\"fb1\"><body position=\"-0.5,0.3,0\" orientation=\"0,0,0\" /><controller config=\"lua\" /></foot-bot>\n"
+         "</arena>\n<physics_engines><dynamics2d id=\"d\" /></physics_engines>\n"
+         "<media><range_and_bearing id=\"rab\" /><led id=\"leds\" /></media>\n</argos-configuration>\n";
+}
+
+TEST_CASE("ARGoS3 layer: a Lua controller written for ARGoS3 runs on ARGoS3's Lua API") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::Parse(Argos3LuaFile("diffusion.lua"), "lua.argos");
+  std::vector<std::string> log;
+  Log::SetSink([&](LogLevel, const std::string& line) { log.push_back(line); });
+  std::unique_ptr<sim::Simulation> simulation;
+  REQUIRE_NOTHROW(simulation = LoadArgos3(doc, out.path));
+  const auto& robots = simulation->GetSpace().Robots();
+  REQUIRE(robots.size() == 2);
+  const double x0 = robots[0]->body.position.x();
+  // The script's own assertions check robot.random's ARGoS3 ranges every tick.
+  REQUIRE_NOTHROW(simulation->Run());
+  // fb0 drove to the wall and turned there (its LEDs red while turning, green when clear).
+  CHECK(robots[0]->body.position.x() > x0 + 0.3);
+  CHECK(robots[0]->body.position.x() < 0.9 - 0.05 - 0.085 + 1e-6);
+  simulation->Finish();
+  Log::SetSink({});
+  std::string all;
+  for (const auto& l : log) all += l + "\n";
+  INFO(all);
+  CHECK_THAT(all, ContainsSubstring("init fb0"));
+  // Each robot turned and heard the other's count over range and bearing.
+  CHECK_THAT(all, ContainsSubstring("turns: "));
+  CHECK_THAT(all, !ContainsSubstring("heard: nothing"));
+}
+
+TEST_CASE("ARGoS3 layer: an ARGoS3 Lua name swarmanoid lacks stops the script at its line, naming what to use") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::Parse(Argos3LuaFile("camera.lua", "5"), "lua.argos");
+  std::unique_ptr<sim::Simulation> simulation;
+  REQUIRE_NOTHROW(simulation = LoadArgos3(doc, out.path));
+  try {
+    simulation->Run();
+    FAIL("expected the script to stop");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    CHECK_THAT(message, ContainsSubstring("camera.lua:3"));
+    CHECK_THAT(message, ContainsSubstring("ARGoS3's robot.colored_blob_omnidirectional_camera is not available here"));
+    CHECK_THAT(message, ContainsSubstring("use robot.camera"));
+  }
+}
+
+TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
+  // Run from a folder of its own (the loop functions write walk.txt in the working folder, as
+  // in ARGoS3), whose build/ is the project's.
+  TempFolder work;
+  fs::create_directory_symlink(kProject + "/build", work.path + "/build");
+  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + kWalk +
+                              "' 11 22 walk.txt > log 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string log = ReadFile(work.path + "/log");
+  INFO(log);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK_THAT(log, ContainsSubstring("OK"));
+  // Each run went to the loop functions' end (200 ticks) and wrote its file from the start.
+  CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 200\n"));
+  CHECK_THAT(log, ContainsSubstring("clock 200\nfb_0 "));
+  CHECK_THAT(log, ContainsSubstring("# tick\ton_black\tturns\n1\t"));
+}
+
 }  // namespace
 }  // namespace swarmanoid::testing
 
