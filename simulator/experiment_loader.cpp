@@ -149,8 +149,9 @@ class ExperimentLoader {
   void LoadControllers(const ConfigNode& controllers) {
     controllers.CheckAttributes({});
     for (const ConfigNode& c : controllers.Children()) {
-      // script="..." belongs to scripted controllers (checked below, once the type is known).
-      c.CheckAttributes({"id", "library", "script"});
+      // script="..." (and api="...") belong to scripted controllers (checked below, once the type
+      // is known).
+      c.CheckAttributes({"id", "library", "script", "api"});
       const std::string id = c.GetText("id");
       if (!ValidId(id)) c.Fail("expected an id of letters, digits, '_', '-' or '.', found \"" + id + "\"", "id");
       if (controllers_.count(id))
@@ -181,11 +182,12 @@ class ExperimentLoader {
         if (!near.empty()) message += "; did you mean <" + near + ">?";
         c.Fail(message);
       }
-      if (c.Has("script")) {
+      {
         const auto declared = entry->info.ParameterNames();
-        if (std::find(declared.begin(), declared.end(), "script") == declared.end())
-          c.Fail("<" + c.Name() + "> takes no script (only scripted controllers such as <lua_controller> do)",
-                 "script");
+        const bool scripted = std::find(declared.begin(), declared.end(), "script") != declared.end();
+        for (const char* a : {"script", "api"})
+          if (c.Has(a) && (!scripted || std::find(declared.begin(), declared.end(), a) == declared.end()))
+            c.Fail("<" + c.Name() + "> takes no " + a + " (only scripted controllers such as <lua_controller> do)", a);
       }
       c.CheckChildren({"actuators", "sensors", "params"});
       for (const char* section : {"actuators", "sensors"}) {

@@ -8,7 +8,7 @@ namespace {
 // Lua, run once per robot: plain functions over swarmanoid's own, so that the sandbox and the
 // instruction and memory limits apply as to the script itself.
 constexpr std::string_view kArgos3Api = R"lua(
-local robot, error, type, setmetatable, floor, log_fn = robot, error, type, setmetatable, math.floor, log
+local robot, error, type, setmetatable, pcall, floor, log_fn = robot, error, type, setmetatable, pcall, math.floor, log
 
 -- ARGoS3's colours: a name, or red, green, blue as three numbers.
 local function colour(r, g, b)
@@ -23,17 +23,21 @@ local function missing(name, instead)
   return setmetatable({}, {__index = fail, __newindex = fail, __call = fail, __len = fail})
 end
 
--- LEDs: the foot-bot's ARGoS3 LED 13 is its beacon.
+-- LEDs: the foot-bot's ARGoS3 LED 13 is its beacon (when the controller has footbot_beacon).
 local leds, beacon = robot.leds, robot.beacon
+local has_beacon = beacon ~= nil and robot.type == "foot-bot"
+local function set_beacon(c)
+  if has_beacon and not pcall(beacon.set, c) then has_beacon = false end
+end
 if leds then
   leds.set_all_colors = function(r, g, b)
     local c = colour(r, g, b)
     leds.set_all(c)
-    if beacon and robot.type == "foot-bot" then beacon.set(c) end
+    set_beacon(c)
   end
   leds.set_single_color = function(i, r, g, b)
     local c = colour(r, g, b)
-    if beacon and robot.type == "foot-bot" and i == 13 then beacon.set(c) else leds.set(i, c) end
+    if i == 13 and robot.type == "foot-bot" then set_beacon(c) else leds.set(i, c) end
   end
 end
 
@@ -112,7 +116,15 @@ for name, instead in pairs({
   if rawget(robot, name) == nil then robot[name] = missing(name, instead) end
 end
 
-logerr = function(...) log_fn("[error]", ...) end
+-- ARGoS3's log and logerr write their arguments one after the other, as one line.
+local select, tostring, concat = select, tostring, table.concat
+local function line(...)
+  local parts = {}
+  for i = 1, select("#", ...) do parts[i] = tostring((select(i, ...))) end
+  return concat(parts)
+end
+log = function(...) log_fn(line(...)) end
+logerr = function(...) log_fn("[error] " .. line(...)) end
 )lua";
 
 }  // namespace

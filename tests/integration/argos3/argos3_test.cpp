@@ -5,6 +5,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -259,20 +260,28 @@ TEST_CASE("ARGoS3 layer: a Lua controller written for ARGoS3 runs on ARGoS3's Lu
   REQUIRE_NOTHROW(simulation = LoadArgos3(doc, out.path));
   const auto& robots = simulation->GetSpace().Robots();
   REQUIRE(robots.size() == 2);
-  const double x0 = robots[0]->body.position.x();
   // The script's own assertions check robot.random's ARGoS3 ranges every tick.
-  REQUIRE_NOTHROW(simulation->Run());
-  // fb0 drove to the wall and turned there (its LEDs red while turning, green when clear).
-  CHECK(robots[0]->body.position.x() > x0 + 0.3);
-  CHECK(robots[0]->body.position.x() < 0.9 - 0.05 - 0.085 + 1e-6);
+  double farthest = robots[0]->body.position.x();
+  bool red = false;
+  while (!simulation->IsFinished()) {
+    REQUIRE_NOTHROW(simulation->Step());
+    farthest = std::max(farthest, robots[0]->body.position.x());
+    red = red || robots[0]->leds->leds[0].color == Color{255, 0, 0};
+  }
+  // fb0 drove up to the wall and turned there, its LEDs red while turning.
+  CHECK(farthest > 0.5);
+  CHECK(farthest < 0.9 - 0.05 - 0.085 + 1e-6);
+  CHECK(red);
   simulation->Finish();
   Log::SetSink({});
   std::string all;
   for (const auto& l : log) all += l + "\n";
   INFO(all);
-  CHECK_THAT(all, ContainsSubstring("init fb0"));
+  // ARGoS3's log: the arguments one after the other.
+  CHECK_THAT(all, ContainsSubstring("init fb0\n"));
   // Each robot turned and heard the other's count over range and bearing.
   CHECK_THAT(all, ContainsSubstring("turns: "));
+  CHECK_THAT(all, !ContainsSubstring("turns: 0 "));
   CHECK_THAT(all, !ContainsSubstring("heard: nothing"));
 }
 
@@ -307,7 +316,7 @@ TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh r
   CHECK_THAT(log, ContainsSubstring("OK"));
   // Each run went to the loop functions' end (200 ticks) and wrote its file from the start.
   CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 200\n"));
-  CHECK_THAT(log, ContainsSubstring("clock 200\nfb_0 "));
+  CHECK_THAT(log, ContainsSubstring("clock 200\nfb0 "));
   CHECK_THAT(log, ContainsSubstring("# tick\ton_black\tturns\n1\t"));
 }
 
