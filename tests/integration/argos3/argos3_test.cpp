@@ -301,6 +301,35 @@ TEST_CASE("ARGoS3 layer: an ARGoS3 Lua name swarmanoid lacks stops the script at
   }
 }
 
+TEST_CASE("ARGoS3 layer: ARGoS3's foot-bot gripper grips a movable cylinder and drags it") {
+  // A cylinder 5 mm in front of the jaws; the script locks the gripper and backs away.
+  const std::string file =
+      "<?xml version=\"1.0\" ?>\n<argos-configuration>\n"
+      "<framework><experiment length=\"3\" ticks_per_second=\"10\" random_seed=\"1\" /></framework>\n"
+      "<controllers>\n<lua_controller id=\"lua\">\n"
+      "<actuators><differential_steering implementation=\"default\" /><footbot_gripper implementation=\"default\" />"
+      "</actuators>\n<sensors />\n"
+      "<params script=\"" + std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/lua/grip.lua\" />\n"
+      "</lua_controller>\n</controllers>\n"
+      "<arena size=\"3,3,1\" center=\"0,0,0.5\">\n"
+      "<foot-bot id=\"fb0\"><body position=\"0,0,0\" orientation=\"0,0,0\" /><controller config=\"lua\" /></foot-bot>\n"
+      "<cylinder id=\"c\" radius=\"0.1\" height=\"0.2\" mass=\"0.1\" movable=\"true\"><body position=\"0.19,0,0\" "
+      "orientation=\"0,0,0\" /></cylinder>\n"
+      "</arena>\n<physics_engines><dynamics2d id=\"d\" /></physics_engines>\n<media />\n</argos-configuration>\n";
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::Parse(file, "grip.argos");
+  std::unique_ptr<sim::Simulation> simulation;
+  REQUIRE_NOTHROW(simulation = LoadArgos3(doc, out.path));
+  sim::Entity* cylinder = nullptr;
+  for (const auto& e : simulation->GetSpace().Entities())
+    if (e->Id() == "c") cylinder = e.get();
+  REQUIRE(cylinder);
+  REQUIRE_NOTHROW(simulation->Run());
+  // 3 s back at 5 cm/s: the cylinder comes along (without objects="true" it stays at 0.19 m).
+  CHECK(cylinder->body.position.x() < 0.19 - 0.08);
+  simulation->Finish();
+}
+
 TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
   // Run from a folder of its own (the loop functions write walk.txt in the working folder, as
   // in ARGoS3), whose build/ is the project's.
