@@ -1,6 +1,7 @@
 #!/usr/bin/env -S node --experimental-websocket
 // The browser viewer's figures (docs/viewer.md), a benchmark, not a test:
 //   scripts/bench_viewer.mjs [--sizes 100,1000,10000] [--ticks 300] [--fps-sizes 1000,10000]
+//                            [--only stream,serving,record,page] [--repeat 3]
 // on experiments/benchmarks/diffusion_N.xml (N foot-bots at ~1 robot/m2), with build/bin/swarmanoid:
 //   stream    bytes per tick and MB/s a page receives at real time (10 ticks/s), for each N
 //   serving   robot-steps/s of `run --ticks T` headless against `run --serve` driven as fast as
@@ -20,6 +21,9 @@ const opt = (name, def) => { const i = process.argv.indexOf(name); return i > 0 
 const sizes = opt('--sizes', '100,1000,10000').split(',').map(Number);
 const fpsSizes = opt('--fps-sizes', '1000,10000').split(',').map(Number);
 const ticks = Number(opt('--ticks', '300'));
+const only = opt('--only', 'stream,serving,record,page').split(',');
+const repeat = Number(opt('--repeat', '3'));
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'swarmanoid_bench_viewer_'));
 process.on('exit', () => fs.rmSync(work, { recursive: true, force: true }));
 
@@ -76,8 +80,8 @@ const until = (c, want) => new Promise((r) => { const f = (m) => { if (want(m)) 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 console.log(`# ${new Date().toISOString().slice(0, 10)}, ${os.cpus().length} cores, ${bin}`);
-console.log('\n## stream at real time (10 ticks/s), one page');
-for (const n of sizes) {
+if (only.includes('stream')) console.log('\n## stream at real time (10 ticks/s), one page');
+for (const n of only.includes('stream') ? sizes : []) {
   const { child, host } = await serve(n);
   const c = await connect(host);
   await until(c, (s) => s.tick >= 20);
@@ -89,32 +93,41 @@ for (const n of sizes) {
   await stop(child);
 }
 
-console.log('\n## serving overhead, N=1000');
-{
-  const plain = headless(1000);
-  const { child, host } = await serve(1000, ['--paused']);
-  const c = await connect(host);
-  await until(c, (s) => s.tick === 0);
-  c.ws.send('speed 0');
-  const w0 = Date.now();
-  c.ws.send(`run ${ticks}`);
-  await until(c, (s) => s.tick >= ticks && !s.running);
-  const served = 1000 * ticks / ((Date.now() - w0) / 1000);
-  console.log(`headless ${plain} robot-steps/s; served to one page ${served.toFixed(0)} robot-steps/s (${(100 * (1 - served / plain)).toFixed(1)} % slower)`);
-  c.ws.close();
-  await stop(child);
+// Served runs and headless ones alternate, so that a change of the machine's load hits both.
+if (only.includes('serving')) {
+  console.log('\n## serving overhead, N=1000');
+  const plain = [], served = [];
+  for (let r = 0; r < repeat; r++) {
+    plain.push(headless(1000));
+    const { child, host } = await serve(1000, ['--paused']);
+    const c = await connect(host);
+    await until(c, (s) => s.tick === 0);
+    c.ws.send('speed 0');
+    const w0 = Date.now();
+    c.ws.send(`run ${ticks}`);
+    await until(c, (s) => s.tick >= ticks && !s.running);
+    served.push(1000 * ticks / ((Date.now() - w0) / 1000));
+    c.ws.close();
+    await stop(child);
+  }
+  const p = median(plain), s = median(served);
+  console.log(`headless ${p} robot-steps/s; served to one page ${s.toFixed(0)} robot-steps/s (${(100 * (1 - s / p)).toFixed(1)} % slower; medians of ${repeat}: ${plain.join(' ')} / ${served.map((x) => x.toFixed(0)).join(' ')})`);
 }
 
-console.log('\n## recording overhead, N=1000');
-{
-  const plain = [headless(1000), headless(1000), headless(1000)].sort()[1];
-  const recorded = [0, 1, 2].map(() => headless(1000, ['--record', 'run.swrec'])).sort()[1];
+if (only.includes('record')) {
+  console.log('\n## recording overhead, N=1000');
+  const plain = [], recorded = [];
+  for (let r = 0; r < repeat; r++) {
+    plain.push(headless(1000));
+    recorded.push(headless(1000, ['--record', 'run.swrec']));
+  }
+  const p = median(plain), rec = median(recorded);
   const size = fs.statSync(path.join(work, 'out/run.swrec')).size;
-  console.log(`headless ${plain} robot-steps/s; with --record ${recorded} (${(100 * (1 - recorded / plain)).toFixed(1)} % slower); ${(size / ticks / 1000).toFixed(1)} kB/tick on disk`);
+  console.log(`headless ${p} robot-steps/s; with --record ${rec} (${(100 * (1 - rec / p)).toFixed(1)} % slower; medians of ${repeat}: ${plain.join(' ')} / ${recorded.join(' ')}); ${(size / ticks / 1000).toFixed(1)} kB/tick on disk`);
 }
 
-console.log('\n## page frames/s in headless chromium (software WebGL)');
-{
+if (only.includes('page')) {
+  console.log('\n## page frames/s in headless chromium (software WebGL)');
   const require = createRequire(path.join(root, 'third_party/webview/package.json'));
   const puppeteer = require('puppeteer-core');
   for (const n of fpsSizes) {

@@ -42,6 +42,7 @@ find_library(ZSTD_LIBRARY zstd)
 if(Boost_FOUND AND ZSTD_INCLUDE_DIR AND ZSTD_LIBRARY)
   add_library(swarmanoid_webview_server SHARED
     webview/frames.cpp
+    webview/inspect.cpp
     webview/recording.cpp
     webview/viewer.cpp
     webview/web_server.cpp)

@@ -43,6 +43,9 @@ class BoxDrawing : public EntityDrawing {
     c.Box(f, {0, 0, 0.5 * size.z()}, size, e.body.movable ? kMovableBox : kWall);
     c.Leds(e, f, 0.015);
   }
+  LookInputs LookInputsOf(const Entity&) const override {
+    return [](std::string&) {};  // the body and the LEDs only
+  }
 };
 
 class CylinderDrawing : public EntityDrawing {
@@ -51,6 +54,9 @@ class CylinderDrawing : public EntityDrawing {
     const Canvas::Frame f = Canvas::BodyFrame(e);
     c.Cylinder(f, {0, 0, 0}, e.body.shape.radius, e.body.shape.height, e.body.movable ? kMovableCylinder : kPillar);
     c.Leds(e, f, 0.015);
+  }
+  LookInputs LookInputsOf(const Entity&) const override {
+    return [](std::string&) {};  // the body and the LEDs only
   }
 };
 

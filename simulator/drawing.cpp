@@ -10,6 +10,7 @@ constexpr Rgba kUnknown = {150, 150, 162};
 
 Canvas::~Canvas() = default;
 EntityDrawing::~EntityDrawing() = default;
+EntityDrawing::LookInputs EntityDrawing::LookInputsOf(const Entity&) const { return {}; }
 
 Canvas::Frame Canvas::Frame::Then(const math::Vector3& offset, double yaw_rad) const {
   Frame f;

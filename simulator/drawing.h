@@ -9,6 +9,8 @@
 // controller or its devices: what is drawn is the state of the simulation, the same whatever
 // implements the devices. A type without a drawing is drawn from its body shape.
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -89,6 +91,15 @@ class EntityDrawing : public Plugin {
  public:
   ~EntityDrawing() override;
   virtual void Draw(Canvas& canvas, const Entity& entity) const = 0;
+  // What an entity's look depends on besides its body (pose, shape, movable) and its LED
+  // ring's colours, for viewers that keep looks and redraw an entity only when these change
+  // (the browser viewer, which would otherwise draw every robot every tick). For one entity, a
+  // function that appends every other value Draw reads to `digest` (the parts are looked up
+  // once, when it is made). An empty function, the default, means "not known": the entity is
+  // redrawn every tick. Keep it next to Draw: a value Draw reads and this omits is a look that
+  // a viewer shows late.
+  using LookInputs = std::function<void(std::string& digest)>;
+  virtual LookInputs LookInputsOf(const Entity& entity) const;
   // Whether entities of the type may rise to the ceiling (they fly or climb): overview cameras
   // then frame the arena up to it.
   virtual bool ReachesCeiling() const { return false; }

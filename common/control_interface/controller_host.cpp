@@ -67,6 +67,13 @@ void ControllerHost::Init(const ConfigNode& element, std::uint64_t tick) {
 }
 
 void ControllerHost::Step(std::uint64_t tick) {
+  // The log names the robot during its step too (the browser viewer shows each robot's lines).
+  const std::string prefix = Log::ThreadPrefix();
+  struct RestorePrefix {
+    const std::string& prefix;
+    ~RestorePrefix() { Log::SetThreadPrefix(prefix); }
+  } restore{prefix};
+  Log::SetThreadPrefix(robot_id_);
   try {
     controller_->SetTick(tick);
     controller_->ControlStep();

@@ -42,6 +42,9 @@ class LightDrawing final : public sim::EntityDrawing {
     c.Sphere(f, center, 0.08, sim::ToRgba(color, 70), sim::Shading::kHalo);
     c.Sphere(f, center, 0.14, sim::ToRgba(color, 34), sim::Shading::kHalo);
   }
+  LookInputs LookInputsOf(const sim::Entity&) const override {
+    return [](std::string&) {};  // the body and the LED only
+  }
 };
 
 }  // namespace

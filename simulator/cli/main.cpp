@@ -27,6 +27,7 @@
 #include "simulator/simulation.h"
 #ifdef SWARMANOID_WEBVIEW
 #include "simulator/webview/frames.h"
+#include "simulator/webview/inspect.h"
 #include "simulator/webview/recording.h"
 #include "simulator/webview/viewer.h"
 #include "simulator/webview/web_server.h"
@@ -398,7 +399,7 @@ int Run(const std::vector<std::string>& args) {
               << (owned->GetLoopFunctions() ? "the loop functions end it, " : "") << "--ticks N or Ctrl-C";
 #ifdef SWARMANOID_WEBVIEW
   std::unique_ptr<webview::RecordingWriter> recorder;
-  webview::LookTable record_looks;
+  auto record_looks = std::make_shared<webview::LookTable>();
   std::unique_ptr<webview::SnapshotMaker> record_maker;
   if (!record_path.empty()) {
     // Checked like the file's outputs once the folder is there: not an input, not another output.
@@ -409,8 +410,8 @@ int Run(const std::vector<std::string>& args) {
     recorder = std::make_unique<webview::RecordingWriter>(record_path, webview::SceneJson(*owned, "replay", 1),
                                                           owned->GetSpace().Entities().size());
     if (!server) {
-      record_maker = std::make_unique<webview::SnapshotMaker>(*owned, record_looks);
-      recorder->Add(record_maker->Make(1), record_looks);
+      record_maker = std::make_unique<webview::SnapshotMaker>(*owned, *record_looks);
+      recorder->Add(std::make_shared<webview::Snapshot>(record_maker->Make(1)), record_looks);
     }
   }
 #endif
@@ -427,6 +428,8 @@ int Run(const std::vector<std::string>& args) {
       live.load = load;
       live.recorder = recorder.get();
       live.start_paused = paused;
+      live.controller_params = webview::ControllerParams(doc);
+      live.capture_logs = true;
       live.stop = &g_stop_signal;
       owned = webview::ServeLive(*server, std::move(live));
     }
@@ -435,7 +438,7 @@ int Run(const std::vector<std::string>& args) {
     while (serve.empty() && !simulation.IsFinished() && !g_stop_signal) {
       simulation.Step();
 #ifdef SWARMANOID_WEBVIEW
-      if (recorder) recorder->Add(record_maker->Make(1), record_looks);
+      if (recorder) recorder->Add(std::make_shared<webview::Snapshot>(record_maker->Make(1)), record_looks);
 #endif
       if (progress) {
         const auto now = std::chrono::steady_clock::now();

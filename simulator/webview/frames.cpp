@@ -42,6 +42,8 @@ struct Reader {
 // Rounded to 0.1 mm (or 1e-4 of a unit quaternion): the same look gives the same bytes.
 float Round(double v) { return static_cast<float>(std::round(v * 1e4) / 1e4); }
 
+}  // namespace
+
 // A Canvas that writes the solids it is given into a look, in the body frame of the entity
 // being drawn.
 class LookCanvas final : public sim::Canvas {
@@ -118,8 +120,6 @@ class LookCanvas final : public sim::Canvas {
   std::uint16_t count_ = 0;
 };
 
-}  // namespace
-
 std::uint32_t LookTable::Intern(const std::string& bytes) {
   std::lock_guard lock(mutex_);
   auto it = ids_.find(bytes);
@@ -157,7 +157,7 @@ std::size_t LookTable::Size() const {
 }
 
 SnapshotMaker::SnapshotMaker(const sim::Simulation& simulation, LookTable& looks)
-    : simulation_(simulation), looks_(looks) {
+    : simulation_(simulation), looks_(looks), canvas_(std::make_unique<LookCanvas>(simulation)) {
   std::unordered_map<std::string, const sim::EntityDrawing*> by_type;
   auto& registry = const_cast<sim::Simulation&>(simulation).Registry();
   for (const auto& e : simulation.GetSpace().Entities()) {
@@ -170,7 +170,15 @@ SnapshotMaker::SnapshotMaker(const sim::Simulation& simulation, LookTable& looks
       }
       it = by_type.emplace(e->Type(), drawing).first;
     }
-    drawing_of_.push_back(it->second);
+    Kept k;
+    k.drawing = it->second;
+    if (k.drawing) {
+      k.inputs = k.drawing->LookInputsOf(*e);
+      k.known = static_cast<bool>(k.inputs);
+    } else {
+      k.known = true;  // the body shape and the LEDs (DrawBodyShape)
+    }
+    kept_.push_back(std::move(k));
   }
 }
 
@@ -192,33 +200,42 @@ EntityPose QuantizePose(double x, double y, double z, double qx, double qy, doub
   return p;
 }
 
-Snapshot SnapshotMaker::Make(std::uint64_t scene) const {
+Snapshot SnapshotMaker::Make(std::uint64_t scene) {
   Snapshot s;
   s.tick = simulation_.Tick();
   s.scene = scene;
   const auto& entities = simulation_.GetSpace().Entities();
   s.poses.resize(entities.size());
-  LookCanvas canvas(simulation_);
   for (std::size_t i = 0; i < entities.size(); ++i) {
     const sim::Entity& e = *entities[i];
-    canvas.Begin(e);
-    if (i < drawing_of_.size() && drawing_of_[i])
-      drawing_of_[i]->Draw(canvas, e);
-    else
-      sim::DrawBodyShape(canvas, e);
-    if (last_bytes_.size() != entities.size()) {
-      last_bytes_.assign(entities.size(), std::string());
-      last_look_.assign(entities.size(), 0);
+    // An entity added after the maker was made (none today) is drawn every tick.
+    if (i >= kept_.size()) kept_.emplace_back();
+    Kept& k = kept_[i];
+    // What the look is drawn from: the LED colours and the drawing's other inputs.
+    bool redraw = !k.drawn || !k.known;
+    if (k.known) {
+      digest_.clear();
+      if (e.leds)
+        for (const auto& led : e.leds->leds) digest_.append(reinterpret_cast<const char*>(&led.color), sizeof led.color);
+      if (k.inputs) k.inputs(digest_);
+      if (digest_ != k.digest) {
+        redraw = true;
+        k.digest = digest_;
+      }
     }
-    const std::string& bytes = canvas.End();
-    if (last_bytes_[i].empty() || bytes != last_bytes_[i]) {
-      last_look_[i] = looks_.Intern(bytes);
-      last_bytes_[i] = bytes;
+    if (redraw) {
+      canvas_->Begin(e);
+      if (k.drawing)
+        k.drawing->Draw(*canvas_, e);
+      else
+        sim::DrawBodyShape(*canvas_, e);
+      k.look = looks_.Intern(canvas_->End());
+      k.drawn = true;
+      ++drawn_;
     }
-    const std::uint32_t look = last_look_[i];
     const auto& q = e.body.orientation;
     s.poses[i] = QuantizePose(e.body.position.x(), e.body.position.y(), e.body.position.z(), q.x(), q.y(), q.z(),
-                              q.w(), look);
+                              q.w(), k.look);
   }
   return s;
 }

@@ -19,6 +19,7 @@
 //   f32 rotation qx, qy, qz, qw, f32 size x, y, z (m: box extents; cylinder radius, radius,
 //   height; disc radius, radius, 0; sphere radius x 3; a line's second end)
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -71,22 +72,35 @@ struct Snapshot {
   std::vector<EntityPose> poses;  // by entity index
 };
 
-// Draws every entity of a simulation into looks, tick after tick.
+// Turns a simulation's entities into snapshots, tick after tick. An entity is drawn into a
+// look only when what its look depends on changed (its LED colours and what its drawing's
+// LookInputsOf reports; every tick for a drawing that reports nothing): most ticks cost a
+// comparison of a few bytes per entity, not a drawing.
+class LookCanvas;
 class SnapshotMaker {
  public:
   SnapshotMaker(const sim::Simulation& simulation, LookTable& looks);
   ~SnapshotMaker();
-  Snapshot Make(std::uint64_t scene) const;
+  Snapshot Make(std::uint64_t scene);
+  // Entities drawn so far (tests: an unchanged look is not drawn again).
+  std::uint64_t Drawn() const { return drawn_; }
 
  private:
   const sim::Simulation& simulation_;
   LookTable& looks_;
-  // One drawing per entity (nullptr: its body shape), made once.
-  std::vector<const sim::EntityDrawing*> drawing_of_;
+  struct Kept {
+    const sim::EntityDrawing* drawing = nullptr;  // nullptr: drawn from its body shape
+    std::function<void(std::string&)> inputs;     // empty: drawn every tick
+    bool known = false;                           // whether `inputs` covers the look
+    std::string digest;                           // what the look was drawn from
+    std::uint32_t look = 0;
+    bool drawn = false;
+  };
+  std::vector<Kept> kept_;  // by entity index
   std::vector<std::unique_ptr<sim::EntityDrawing>> drawings_;
-  // Each entity's last look, so that an unchanged look is not looked up again.
-  mutable std::vector<std::string> last_bytes_;
-  mutable std::vector<std::uint32_t> last_look_;
+  std::unique_ptr<LookCanvas> canvas_;
+  std::string digest_;
+  std::uint64_t drawn_ = 0;
 };
 
 // What a client already has: the poses it was last sent and the looks it knows.

@@ -45,6 +45,7 @@ RecordingWriter::RecordingWriter(const std::string& path, const std::string& sce
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(scene_json.size()));
   header += scene_json;
   Write(header.data(), header.size());
+  thread_ = std::thread([this] { Work(); });
 }
 
 RecordingWriter::~RecordingWriter() {
@@ -54,6 +55,8 @@ RecordingWriter::~RecordingWriter() {
     } catch (...) {
     }
   }
+  Stop();
+  if (file_) std::fclose(file_);
 }
 
 void RecordingWriter::Write(const void* data, std::size_t size) {
@@ -62,20 +65,67 @@ void RecordingWriter::Write(const void* data, std::size_t size) {
   offset_ += size;
 }
 
-void RecordingWriter::Add(const Snapshot& snapshot, const LookTable& looks) {
+void RecordingWriter::Add(std::shared_ptr<const Snapshot> snapshot, std::shared_ptr<const LookTable> looks) {
+  std::unique_lock lock(mutex_);
+  if (!failure_.empty()) throw InputError(failure_);
+  if (finished_) throw LogicError("RecordingWriter::Add after Finish");
+  changed_.wait(lock, [&] { return queue_.size() < kMaxQueuedSnapshots || !failure_.empty(); });
+  if (!failure_.empty()) throw InputError(failure_);
+  queue_.emplace_back(std::move(snapshot), std::move(looks));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void RecordingWriter::Work() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+    if (queue_.empty()) return;
+    auto [snapshot, looks] = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    changed_.notify_all();
+    std::string failure;
+    try {
+      Encode(*snapshot, *looks);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    snapshot.reset();
+    looks.reset();
+    lock.lock();
+    if (!failure.empty()) {
+      failure_ = failure;
+      queue_.clear();
+      changed_.notify_all();
+      return;
+    }
+  }
+}
+
+void RecordingWriter::Stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void RecordingWriter::Encode(const Snapshot& snapshot, const LookTable& looks) {
   if (frames_ == 0) first_tick_ = snapshot.tick;
-  std::string frame;
-  EncodeFrame(snapshot, looks, view_, frames_ == 0, frame);
-  Put<std::uint32_t>(raw_, static_cast<std::uint32_t>(frame.size()));
-  raw_ += frame;
+  frame_.clear();
+  EncodeFrame(snapshot, looks, view_, frames_ == 0, frame_);
+  Put<std::uint32_t>(raw_, static_cast<std::uint32_t>(frame_.size()));
+  raw_ += frame_;
   last_tick_ = snapshot.tick;
   if (++frames_ >= kTicksPerChunk) FlushChunk();
 }
 
 void RecordingWriter::FlushChunk() {
   if (frames_ == 0) return;
-  std::string packed(ZSTD_compressBound(raw_.size()), '\0');
-  const std::size_t size = ZSTD_compress(packed.data(), packed.size(), raw_.data(), raw_.size(), 3);
+  packed_.resize(ZSTD_compressBound(raw_.size()));
+  const std::size_t size = ZSTD_compress(packed_.data(), packed_.size(), raw_.data(), raw_.size(), 3);
   if (ZSTD_isError(size)) throw InputError(std::string("--record: zstd: ") + ZSTD_getErrorName(size));
   index_.push_back({first_tick_, last_tick_, offset_});
   std::string header("CHNK");
@@ -84,7 +134,7 @@ void RecordingWriter::FlushChunk() {
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(size));
   Put<std::uint32_t>(header, static_cast<std::uint32_t>(raw_.size()));
   Write(header.data(), header.size());
-  Write(packed.data(), size);
+  Write(packed_.data(), size);
   raw_.clear();
   frames_ = 0;
   // The next chunk starts with a keyframe, bringing every look it uses.
@@ -93,7 +143,19 @@ void RecordingWriter::FlushChunk() {
 
 std::string RecordingWriter::Finish(bool complete) {
   if (finished_) return path_;
-  finished_ = true;
+  // What is queued is written first, by the writer's thread, which then ends.
+  Stop();
+  {
+    std::lock_guard lock(mutex_);
+    finished_ = true;
+  }
+  if (!failure_.empty()) {
+    std::fclose(file_);
+    file_ = nullptr;
+    std::error_code ec;
+    std::filesystem::remove(work_, ec);
+    throw InputError(failure_);
+  }
   FlushChunk();
   const std::uint64_t index_offset = offset_;
   std::string index("INDX");

@@ -15,10 +15,15 @@
 // A recording is untrusted input (it may come from anyone): every size is checked against the
 // file's and against fixed limits before anything is allocated, and a fault is an InputError
 // naming the file and what is wrong.
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "simulator/webview/frames.h"
@@ -33,32 +38,55 @@ inline constexpr std::uint32_t kMaxChunkBytes = 1u << 30;
 
 // Writes a recording to `path` (the caller chose and checked it): frames go to a temporary
 // beside it, which Finish moves to `path` (or to PATH.partial when the run did not finish).
+// Encoding, compressing and writing happen on a thread of the writer's own: Add only queues
+// the snapshot (it waits only when kMaxQueuedSnapshots are already waiting: a recording holds
+// every tick, so a disk slower than the run slows the run rather than filling the memory).
+// A write that failed is an InputError from the next Add or from Finish.
+inline constexpr std::size_t kMaxQueuedSnapshots = 256;
+
 class RecordingWriter {
  public:
   RecordingWriter(const std::string& path, const std::string& scene_json, std::size_t entities);
   ~RecordingWriter();
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
-  void Add(const Snapshot& snapshot, const LookTable& looks);
-  // Returns the path written.
+  // `looks` holds every look the snapshot uses; the writer keeps it until the frame is written.
+  void Add(std::shared_ptr<const Snapshot> snapshot, std::shared_ptr<const LookTable> looks);
+  // The same with a table that outlives the writer.
+  void Add(Snapshot snapshot, const LookTable& looks) {
+    Add(std::make_shared<Snapshot>(std::move(snapshot)), std::shared_ptr<const LookTable>(std::shared_ptr<const LookTable>(), &looks));
+  }
+  // Writes what is queued, the index, and moves the file into place. Returns the path written.
   std::string Finish(bool complete);
+  // Bytes written so far (after Finish: the file's size).
   std::uint64_t Bytes() const { return offset_; }
 
  private:
+  void Work();
+  void Encode(const Snapshot& snapshot, const LookTable& looks);
   void FlushChunk();
   void Write(const void* data, std::size_t size);
+  void Stop();
 
   std::string path_, work_;
   std::FILE* file_ = nullptr;
-  std::uint64_t offset_ = 0;
+  std::atomic<std::uint64_t> offset_{0};
+  // The writer thread's.
   ClientView view_;
-  std::string raw_;
+  std::string raw_, packed_, frame_;
   std::uint32_t frames_ = 0;
   std::uint64_t first_tick_ = 0, last_tick_ = 0;
   struct Entry {
     std::uint64_t first, last, offset;
   };
   std::vector<Entry> index_;
+  // Between the two threads.
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<std::shared_ptr<const Snapshot>, std::shared_ptr<const LookTable>>> queue_;
+  bool stopping_ = false;
+  std::string failure_;
+  std::thread thread_;
   bool finished_ = false;
 };
 

@@ -13,7 +13,9 @@
 #include "common/utility/errors.h"
 #include "simulator/entity.h"
 #include "simulator/simulation.h"
+#include "common/logging/log.h"
 #include "simulator/webview/frames.h"
+#include "simulator/webview/inspect.h"
 #include "simulator/webview/recording.h"
 #include "simulator/webview/web_server.h"
 
@@ -48,80 +50,6 @@ bool ParseCount(const std::string& text, std::uint64_t& out) {
 
 std::string Message(const std::string& type, const std::string& text) {
   return "{\"type\":\"" + type + "\",\"text\":\"" + JsonEscape(text) + "\"}";
-}
-
-// What the page shows of a run besides the frames: FSM states, last transitions, selections.
-struct LiveState {
-  struct Transition {
-    std::uint64_t tick;
-    std::string machine, from, to, label;
-  };
-  std::vector<std::map<std::string, std::string>> fsm;  // per robot: machine -> state
-  std::vector<std::deque<Transition>> transitions;      // per robot, the last 8
-  std::map<std::uint64_t, std::vector<std::string>> selected;  // per client: robot ids
-
-  void Reset(std::size_t robots) {
-    fsm.assign(robots, {});
-    transitions.assign(robots, {});
-  }
-  void Note(const sim::Simulation& s) {
-    for (const auto& c : s.StateChanges()) {
-      if (c.robot >= fsm.size()) continue;
-      fsm[c.robot][c.change.machine] = c.change.to;
-      auto& t = transitions[c.robot];
-      t.push_back({c.change.tick, c.change.machine, c.change.from, c.change.to, c.change.label});
-      if (t.size() > 8) t.pop_front();
-    }
-  }
-};
-
-// The inspector's view of one robot (or of any entity): pose as the text output writes it,
-// LEDs, devices, FSM states and the last transitions.
-std::string Inspect(const sim::Simulation& s, const LiveState& live, const std::string& id) {
-  const sim::Entity* e = s.GetSpace().Find(id);
-  if (!e) return Message("inspect_error", "no entity '" + id + "' in this run");
-  const auto& p = e->body.position;
-  std::string j = "{\"type\":\"inspect\",\"id\":\"" + JsonEscape(id) + "\",\"entity_type\":\"" + JsonEscape(e->Type()) +
-                  "\",\"tick\":" + std::to_string(s.Tick()) + ",\"pose\":{\"x\":" + Number(p.x()) + ",\"y\":" +
-                  Number(p.y()) + ",\"z\":" + Number(p.z()) + ",\"yaw\":" + Number(e->body.yaw.Value()) + "},\"leds\":[";
-  if (e->leds)
-    for (std::size_t i = 0; i < e->leds->leds.size(); ++i) {
-      const auto& c = e->leds->leds[i].color;
-      j += (i ? "," : "") + std::string("\"") + std::to_string(c.r) + ":" + std::to_string(c.g) + ":" +
-           std::to_string(c.b) + "\"";
-    }
-  j += "]";
-  if (e->wheels) j += ",\"wheels_cm_s\":[" + Number(e->wheels->left_cm_s) + "," + Number(e->wheels->right_cm_s) + "]";
-  if (e->controllable) {
-    const auto& c = *e->controllable;
-    j += ",\"controller\":\"" + JsonEscape(c.config_id) + "\",\"sensors\":[";
-    for (std::size_t i = 0; i < c.sensor_names.size(); ++i)
-      j += (i ? ",\"" : "\"") + JsonEscape(c.sensor_names[i]) + "\"";
-    j += "],\"actuators\":[";
-    for (std::size_t i = 0; i < c.actuator_names.size(); ++i)
-      j += (i ? ",\"" : "\"") + JsonEscape(c.actuator_names[i]) + "\"";
-    j += "]";
-    const auto& robots = s.GetSpace().Robots();
-    for (std::size_t r = 0; r < robots.size() && r < live.fsm.size(); ++r) {
-      if (robots[r] != e) continue;
-      j += ",\"fsm\":{";
-      bool first = true;
-      for (const auto& [machine, state] : live.fsm[r]) {
-        j += (first ? "\"" : ",\"") + JsonEscape(machine) + "\":\"" + JsonEscape(state) + "\"";
-        first = false;
-      }
-      j += "},\"transitions\":[";
-      first = true;
-      for (const auto& t : live.transitions[r]) {
-        j += std::string(first ? "" : ",") + "{\"tick\":" + std::to_string(t.tick) + ",\"machine\":\"" +
-             JsonEscape(t.machine) + "\",\"from\":\"" + JsonEscape(t.from) + "\",\"to\":\"" + JsonEscape(t.to) +
-             "\",\"label\":\"" + JsonEscape(t.label) + "\"}";
-        first = false;
-      }
-      j += "]";
-    }
-  }
-  return j + "}";
 }
 
 // Pacing and the figures of the status line.
@@ -160,8 +88,21 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
   std::uint64_t scene = 1;
   auto looks = std::make_shared<LookTable>();
   auto maker = std::make_unique<SnapshotMaker>(*simulation, *looks);
-  LiveState live;
-  live.Reset(simulation->GetSpace().Robots().size());
+  RobotNotes notes;
+  notes.Reset(*simulation);
+  std::map<std::uint64_t, std::vector<std::string>> selected;  // per client: robot ids
+  // The controllers' log lines, kept per robot for the inspector (and still printed).
+  struct SinkGuard {
+    bool on;
+    ~SinkGuard() {
+      if (on) Log::SetSink({});
+    }
+  } sink_guard{options.capture_logs};
+  if (options.capture_logs)
+    Log::SetSink([&notes](LogLevel, const std::string& line) {
+      notes.Logged(Log::ThreadPrefix(), line);
+      std::fprintf(stderr, "%s\n", line.c_str());
+    });
   RecordingWriter* recorder = options.recorder;
 
   bool running = !options.start_paused;
@@ -178,7 +119,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
   auto publish = [&] {
     last_publish = Clock::now();
     auto snapshot = std::make_shared<Snapshot>(maker->Make(scene));
-    if (recorder) recorder->Add(*snapshot, *looks);
+    if (recorder) recorder->Add(snapshot, looks);
     server.Publish(std::move(snapshot));
   };
   auto start_scene = [&] {
@@ -187,6 +128,8 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
   };
   start_scene();
 
+  std::size_t fsm_clients = 0;
+  auto last_full_fsm = Clock::now();
   auto status = [&] {
     const auto& s = *simulation;
     const std::string j =
@@ -198,8 +141,14 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
         ",\"seed\":" + std::to_string(s.Seed()) + ",\"controller\":\"" + JsonEscape(server.ControllerName()) +
         "\",\"clients\":" + std::to_string(server.Clients()) + ",\"error\":\"" + JsonEscape(error) + "\"}";
     server.SendText(j);
-    for (const auto& [client, ids] : live.selected)
-      for (const auto& id : ids) server.SendText(Inspect(s, live, id), client);
+    // The robots' FSM states (colours, the population plot): what changed, and everything when a
+    // page joined and every 5 s.
+    const std::size_t clients = server.Clients();
+    const bool full = clients != fsm_clients || Clock::now() - last_full_fsm > std::chrono::seconds(5);
+    if (full) last_full_fsm = Clock::now(), fsm_clients = clients;
+    if (const std::string fsm = notes.FsmJson(s, full); !fsm.empty()) server.SendText(fsm);
+    for (const auto& [client, ids] : selected)
+      for (const auto& id : ids) server.SendText(InspectJson(s, notes, options.controller_params, id), client);
     last_status = Clock::now();
     dirty = false;
   };
@@ -210,7 +159,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
     const std::string& verb = w[0];
     // Anyone may inspect; steering is for the controlling page.
     if (verb == "select") {
-      auto& ids = live.selected[c.client];
+      auto& ids = selected[c.client];
       ids.assign(w.begin() + 1, w.end());
       if (ids.size() > 16) ids.resize(16);
       dirty = true;
@@ -266,7 +215,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
       simulation = std::move(next);
       looks = std::make_shared<LookTable>();
       maker = std::make_unique<SnapshotMaker>(*simulation, *looks);
-      live.Reset(simulation->GetSpace().Robots().size());
+      notes.Reset(*simulation);
       ++scene;
       error.clear();
       running = false;
@@ -315,7 +264,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
         running = false;
         server.SendText(Message("error", error));
       }
-      live.Note(*simulation);
+      notes.Note(*simulation);
       pace.Ticked(simulation->TickLength());
       if (recorder || Clock::now() - last_publish >= std::chrono::milliseconds(33) || run_left == 1) publish();
       if (run_left > 0 && --run_left == 0) {

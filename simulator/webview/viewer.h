@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,11 @@ struct LiveOptions {
   RecordingWriter* recorder = nullptr;
   bool start_paused = false;
   double speed = 1.0;  // x real time; 0 = as fast as possible
+  // Each <controllers> entry's parameters, for the inspector (ControllerParams, inspect.h).
+  std::map<std::string, std::string> controller_params;
+  // Whether the controllers' log lines are kept for the inspector (the log's sink is replaced
+  // meanwhile: the lines still go to stderr).
+  bool capture_logs = false;
   // Set by a signal: the loop returns after the current tick.
   const volatile std::sig_atomic_t* stop = nullptr;
 };

@@ -2,12 +2,15 @@
 //   test_wheels_controller: constant wheel speeds (params left, right in cm/s), LEDs from `color`.
 //   test_throwing_controller: throws from ControlStep at tick `throw_at` (or from Init when
 //                             throw_at = 0).
+//   test_chatty_controller: logs "step N" every tick and flips an FSM "mood" between calm and
+//                           busy every two ticks (from calm to busy at ticks 2, 6, 10...).
 #include <new>
 #include <stdexcept>
 
 #include "common/control_interface/ci_controller.h"
 #include "common/control_interface/ci_differential_steering_actuator.h"
 #include "common/control_interface/ci_leds_actuator.h"
+#include "common/logging/log.h"
 
 namespace {
 
@@ -54,8 +57,22 @@ class ThrowingController : public CCI_Controller {
   bool bad_alloc_ = false;  // what="bad_alloc": an allocation that fails
 };
 
+class ChattyController : public CCI_Controller {
+ public:
+  void Init(const ConfigNode&) override {}
+  void ControlStep() override {
+    LogInfo() << "step " << Tick();
+    if (Tick() % 2 != 0) return;
+    const bool to_busy = Tick() % 4 == 2;
+    StateChanges().push_back({Tick(), "mood", to_busy ? "calm" : "busy", to_busy ? "busy" : "calm", "flip"});
+  }
+};
+
 }  // namespace
 
+SWARMANOID_REGISTER_CONTROLLER(ChattyController,
+                               {.name = "test_chatty_controller",
+                                .short_description = "Test: logs every tick, flips an FSM every two"})
 SWARMANOID_REGISTER_CONTROLLER(WheelsController,
                                {.name = "test_wheels_controller",
                                 .short_description = "Test: constant wheel speeds",

@@ -88,6 +88,41 @@ TEST_CASE("a lit LED is a new look, sent with the frame that needs it", "[webvie
   CHECK(frame.looks[0].second.find(std::string("\x03\x01\xff\x00\x00\xff", 6)) != std::string::npos);
 }
 
+TEST_CASE("an entity is drawn again only when what its look is drawn from changed", "[webview]") {
+  auto s = testing::Load(ThreeFootBots());
+  webview::LookTable looks;
+  webview::SnapshotMaker maker(*s, looks);
+  maker.Make(1);
+  CHECK(maker.Drawn() == 3);
+  // Moving changes the pose, not the look: nothing is drawn.
+  s->Step();
+  s->Step();
+  maker.Make(1);
+  CHECK(maker.Drawn() == 3);
+  // The look the maker keeps is the one a fresh drawing makes, whatever changed: the LED ring,
+  // the turret, the beacon.
+  auto same_as_fresh = [&](const webview::Snapshot& kept) {
+    webview::LookTable fresh_looks;
+    webview::SnapshotMaker fresh(*s, fresh_looks);
+    const auto drawn = fresh.Make(1);
+    for (std::size_t i = 0; i < kept.poses.size(); ++i)
+      if (looks.Get(kept.poses[i].look) != fresh_looks.Get(drawn.poses[i].look)) return false;
+    return true;
+  };
+  sim::Entity& fb1 = *s->GetSpace().Find("fb1");
+  fb1.leds->leds[5].color = Color::Green();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 4);
+  fb1.FindPart<sim::GripperMountPart>()->rotation = math::Radians(1.0);
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 5);
+  s->GetSpace().Find("fb2")->FindPart<sim::SingleLEDPart>()->color = Color::Blue();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 6);
+  maker.Make(1);
+  CHECK(maker.Drawn() == 6);
+}
+
 TEST_CASE("a frame that does not hold together is refused, not read past its end", "[webview]") {
   auto s = testing::Load(ThreeFootBots());
   webview::LookTable looks;

@@ -23,6 +23,7 @@
 #include "integration/harness.h"
 #include "simulator/entity.h"
 #include "simulator/webview/frames.h"
+#include "simulator/webview/inspect.h"
 #include "simulator/webview/viewer.h"
 #include "simulator/webview/web_server.h"
 
@@ -116,8 +117,12 @@ struct LiveRun {
   webview::Server server{{"127.0.0.1", 0, {{"/", "<html>the page</html>"}, {"/viewer.js", "// js"}}}};
   volatile std::sig_atomic_t stop = 0;
   std::thread thread;
-  explicit LiveRun(const std::string& xml, bool paused = false) {
+  explicit LiveRun(const std::string& xml, bool paused = false, bool inspect_all = false) {
     webview::LiveOptions o;
+    if (inspect_all) {
+      o.capture_logs = true;
+      o.controller_params = webview::ControllerParams(ConfigDocument::Parse(xml, "test.xml"));
+    }
     o.load = [xml](std::optional<std::uint64_t> seed) {
       sim::RunOptions r;
       r.seed = seed;
@@ -242,6 +247,63 @@ TEST_CASE("a controller that throws pauses the run with its message", "[webview]
   CHECK_THAT(error.data, ContainsSubstring("fb0"));
   const Message status = page.Until(PausedAt(3));
   CHECK_THAT(status.data, ContainsSubstring("boom at tick 3"));
+}
+
+TEST_CASE("the inspector shows a selected robot's readings, actuators, parameters, rays, FSM and log", "[webview]") {
+  const std::string controllers = R"(<controllers>
+  <test_chatty_controller id="cc" library="libtest_controllers">
+    <actuators><differential_steering implementation="default"/><leds implementation="default"/></actuators>
+    <sensors><footbot_proximity implementation="default"/><positioning implementation="default"/></sensors>
+    <params/>
+  </test_chatty_controller>
+  <test_wheels_controller id="wc" library="libtest_controllers">
+    <actuators><differential_steering implementation="default"/><leds implementation="default"/></actuators>
+    <sensors><footbot_proximity implementation="default"/></sensors>
+    <params left="3" right="4" color="red"/>
+  </test_wheels_controller>
+</controllers>)";
+  std::string xml = Experiment(controllers);
+  // fb0 chats, the others drive.
+  xml.replace(xml.find("config=\"wc\""), 11, "config=\"cc\"");
+  LiveRun run(xml, true, true);
+  Client page(run.server.Port());
+  // fb0's index in the scene's list of entities, which frames and FSM messages use.
+  const std::string scene = page.Text("\"scene\"").data;
+  std::size_t fb0_index = 0;
+  for (auto at = scene.find("{\"id\":"); at < scene.find("{\"id\":\"fb0\""); at = scene.find("{\"id\":", at + 1)) ++fb0_index;
+  page.Until(PausedAt(0));
+  page.Send("run 3");
+  // The swarm's FSM states, for every page: fb0 busy since tick 2.
+  const Message fsm = page.Until([](const Message& m) {
+    return !m.binary && m.data.find("\"type\":\"fsm\"") != std::string::npos && m.data.find("mood:busy\":1") != std::string::npos;
+  });
+  CHECK_THAT(fsm.data, ContainsSubstring("\"labels\":[\"mood:busy\"]"));
+  CHECK_THAT(fsm.data, ContainsSubstring("\"changed\":[" + std::to_string(fb0_index) + ",0]"));
+  CHECK_THAT(fsm.data, ContainsSubstring("\"population\":{\"mood:busy\":1}"));
+  page.Until(PausedAt(3));
+  page.Send("select fb0 fb1");
+  const Message fb0 = page.Text("\"id\":\"fb0\"");
+  // Every sensor with its readings (nothing is in the proximity sensors' range: all 0).
+  CHECK_THAT(fb0.data, ContainsSubstring("\"readings\":[{\"name\":\"footbot_proximity\",\"values\":[0,0,"));
+  CHECK_THAT(fb0.data, ContainsSubstring("{\"name\":\"positioning\",\"position\":[0,0,0]}"));
+  CHECK_THAT(fb0.data, ContainsSubstring("\"actuator_values\":[{\"name\":\"differential_steering\",\"velocity_cm_s\":[0,0]}"));
+  // Its FSM: busy since tick 2; its last transition; the lines it logged.
+  CHECK_THAT(fb0.data, ContainsSubstring("\"fsm\":{\"mood\":\"busy\"}"));
+  CHECK_THAT(fb0.data, ContainsSubstring("{\"tick\":2,\"machine\":\"mood\",\"from\":\"calm\",\"to\":\"busy\",\"label\":\"flip\"}"));
+  CHECK_THAT(fb0.data, ContainsSubstring("\"log\":[\"info: [fb0] step 1\",\"info: [fb0] step 2\",\"info: [fb0] step 3\"]"));
+  // The proximity rays drawn in the world, around fb0 at the origin.
+  CHECK_THAT(fb0.data, ContainsSubstring("\"overlay\":[{\"kind\":\"ray\",\"a\":["));
+  const Message fb1 = page.Text("\"id\":\"fb1\"");
+  CHECK_THAT(fb1.data, ContainsSubstring("\"params\":{\"left\":\"3\",\"right\":\"4\",\"color\":\"red\"}"));
+  CHECK_THAT(fb1.data, ContainsSubstring("{\"name\":\"differential_steering\",\"velocity_cm_s\":[3,4]}"));
+  CHECK_THAT(fb1.data, ContainsSubstring("{\"name\":\"leds\",\"colors\":[\"255:0:0\","));
+  CHECK_THAT(fb1.data, ContainsSubstring("\"log\":[]"));
+  // Back to calm at tick 4: the population follows.
+  page.Send("run 2");
+  const Message later = page.Until([](const Message& m) {
+    return !m.binary && m.data.find("\"type\":\"fsm\"") != std::string::npos && m.data.find("mood:calm\":1") != std::string::npos;
+  });
+  CHECK_THAT(later.data, ContainsSubstring("\"population\":{\"mood:calm\":1}"));
 }
 
 // One HTTP request, the status and body of the answer.

@@ -61,6 +61,28 @@ class FootBotDrawing final : public sim::EntityDrawing {
     const auto* beacon = e.FindPart<sim::SingleLEDPart>();
     if (beacon && beacon->color != Color::Black()) c.Led(f, beacon->offset_m, 0.016 * k, beacon->color);
   }
+  // Draw reads, besides the body and the LED ring: the turret's rotation, the jaws' aperture,
+  // whether the gripper holds something and where that is, and the beacon's colour.
+  LookInputs LookInputsOf(const sim::Entity& e) const override {
+    const auto* mount = e.FindPart<sim::GripperMountPart>();
+    const auto* jaws = e.FindPart<GripperStatePart>();
+    const auto* link = e.FindPart<sim::GripperLinkPart>();
+    const auto* beacon = e.FindPart<sim::SingleLEDPart>();
+    return [mount, jaws, link, beacon, &e](std::string& d) {
+      auto put = [&d](const auto& v) { d.append(reinterpret_cast<const char*>(&v), sizeof v); };
+      if (mount) put(mount->rotation.Value());
+      if (jaws) put(jaws->aperture.Value());
+      if (link && link->gripped) {
+        // The line to what it holds, drawn in the body frame, runs from the turret to the held body.
+        put(link->gripped->body.position.x());
+        put(link->gripped->body.position.y());
+        for (double v : {e.body.position.x(), e.body.position.y(), e.body.orientation.x(), e.body.orientation.y(),
+                         e.body.orientation.z(), e.body.orientation.w()})
+          put(v);
+      }
+      if (beacon) put(beacon->color);
+    };
+  }
 };
 
 }  // namespace

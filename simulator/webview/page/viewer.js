@@ -43,6 +43,13 @@ const state = {
   client: 0, scene: null, tick: 0, status: null, looks: new Map(),
   poses: [],   // per entity: { p: [x, y, z], q: [x, y, z, w], look }
   dirty: true, selected: null, fps: 0, frames: 0, lastMessage: null, messages: [],
+  pinned: [],          // robots selected besides the main one (shift-click)
+  inspectedById: {},   // the last inspect message of each selected robot
+  fsm: { labels: [], of: new Map() },  // entity index -> label index ("machine:state")
+  population: [],      // samples { tick, counts: { label: n } }, the last 300
+  pinnedHistory: [],   // samples { tick, states: [label index per pinned robot] }
+  trails: new Map(),   // entity index -> [x, y, z, ...] (the last 60 points)
+  showTrails: false, fsmColors: false, error: null,
 };
 window.viewer = state;
 
@@ -75,6 +82,22 @@ function parseLook(view, at) {
   return solids;
 }
 
+// A robot's path: a point each time it moved 2 cm; every robot's in swarms of up to 2,000,
+// the selected ones' in larger ones.
+const TRAIL_POINTS = 60;
+function addTrail(index, p) {
+  const e = state.scene && state.scene.entities[index];
+  if (!e || !e.robot) return;
+  if (state.poses.length > 2000 && e.id !== state.selected && !state.pinned.includes(e.id)) return;
+  let t = state.trails.get(index);
+  if (!t) state.trails.set(index, (t = []));
+  const n = t.length;
+  if (n && Math.hypot(t[n - 3] - p[0], t[n - 2] - p[1]) < 0.02) return;
+  if (n && Math.hypot(t[n - 3] - p[0], t[n - 2] - p[1]) > 1.0) t.length = 0;  // a jump (a move, a seek)
+  t.push(p[0], p[1], p[2] + 0.005);
+  if (t.length > 3 * TRAIL_POINTS) t.splice(0, 3);
+}
+
 function applyFrame(buffer) {
   const view = new DataView(buffer);
   let o = 0;
@@ -95,6 +118,7 @@ function applyFrame(buffer) {
     p.p[0] = view.getInt32(o + 4, true) / 1000; p.p[1] = view.getInt32(o + 8, true) / 1000; p.p[2] = view.getInt32(o + 12, true) / 1000;
     for (let k = 0; k < 4; k++) p.q[k] = view.getInt16(o + 16 + 2 * k, true) / 32767;
     p.look = view.getUint32(o + 24, true);
+    if (state.showTrails) addTrail(index, p.p);
   }
   state.dirty = true;
   state.frames++;
@@ -121,6 +145,40 @@ function meshFor(kind, shading, count) {
   }
   return m;
 }
+
+// A colour per FSM state label, the same on the marks, the legend and the plot.
+const palette = ['#e6194b', '#3cb44b', '#ffe119', '#4363d8', '#f58231', '#911eb4', '#46f0f0', '#f032e6',
+  '#bcf60c', '#fabebe', '#008080', '#e6beff', '#9a6324', '#fffac8', '#800000', '#aaffc3'];
+const labelColor = (i) => palette[i % palette.length];
+const trailColor = new THREE.Color(0x9ad0ff);
+let fsmMarks = null, fsmCapacity = 0;
+const markGeometry = new THREE.CylinderGeometry(1, 1, 1, 20);
+function drawFsmMarks() {
+  const robots = state.fsmColors ? [...state.fsm.of.entries()] : [];
+  if (!fsmMarks || fsmCapacity < robots.length) {
+    if (fsmMarks) { scene.remove(fsmMarks); fsmMarks.dispose(); }
+    fsmCapacity = Math.max(64, robots.length * 2);
+    fsmMarks = new THREE.InstancedMesh(markGeometry, glowMaterial, fsmCapacity);
+    fsmMarks.setColorAt(0, new THREE.Color());
+    fsmMarks.frustumCulled = false;
+    scene.add(fsmMarks);
+  }
+  let n = 0;
+  const c = new THREE.Color();
+  for (const [index, label] of robots) {
+    const pose = state.poses[index];
+    if (!pose) continue;
+    tmp.compose(vp.set(pose.p[0], pose.p[1], floorZ() + 0.003), turnYtoZQ, markScale);
+    fsmMarks.setMatrixAt(n, tmp);
+    fsmMarks.setColorAt(n, c.set(labelColor(label)));
+    n++;
+  }
+  fsmMarks.count = n;
+  fsmMarks.instanceMatrix.needsUpdate = true;
+  if (fsmMarks.instanceColor) fsmMarks.instanceColor.needsUpdate = true;
+}
+const turnYtoZQ = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI / 2);
+const markScale = new THREE.Vector3(0.13, 0.002, 0.13);
 
 const bodyMatrix = new THREE.Matrix4(), tmp = new THREE.Matrix4();
 const vp = new THREE.Vector3(), vq = new THREE.Quaternion(), one = new THREE.Vector3(1, 1, 1);
@@ -170,6 +228,15 @@ function rebuild() {
     m.mesh.instanceMatrix.needsUpdate = true;
     if (m.mesh.instanceColor) m.mesh.instanceColor.needsUpdate = true;
   }
+  // Trails, and the FSM colour marks under the robots.
+  if (state.showTrails) {
+    for (const t of state.trails.values())
+      for (let k = 3; k < t.length; k += 3) {
+        linePoints.push(new THREE.Vector3(t[k - 3], t[k - 2], t[k - 1]), new THREE.Vector3(t[k], t[k + 1], t[k + 2]));
+        lineColors.push(trailColor, trailColor);
+      }
+  }
+  drawFsmMarks();
   if (lines) { scene.remove(lines); lines.geometry.dispose(); lines = null; }
   if (linePoints.length) {
     const g = new THREE.BufferGeometry().setFromPoints(linePoints);
@@ -186,6 +253,11 @@ function newScene(s) {
   state.scene = s;
   state.poses = [];
   state.looks.clear();
+  state.trails.clear();
+  state.fsm = { labels: [], of: new Map() };
+  state.population = [];
+  state.pinnedHistory = [];
+  showError(null);
   state.dirty = true;
   if (floor) scene.remove(floor);
   const [sx, sy] = s.arena.size, [cx, cy, cz] = s.arena.center;
@@ -230,6 +302,7 @@ function note(kind, text) {
 }
 function showStatus(s) {
   state.status = s;
+  if (state.error && s.running) showError(null);
   const parts = [`tick ${s.tick}`, `t ${Number(s.time_s).toFixed(1)} s`, `robots ${s.robots}`];
   if (s.mode !== 'replay') parts.push(`rtf ${Number(s.real_time_factor).toFixed(2)}`, `${Math.round(s.robot_steps_per_s)} robot-steps/s`);
   parts.push(s.running ? 'running' : s.finished ? 'finished' : 'paused');
@@ -238,20 +311,127 @@ function showStatus(s) {
   $('status').textContent = parts.join(' · ');
   if (s.mode === 'replay') { $('scrubber').value = s.tick; $('tick-label').textContent = `tick ${s.tick} / ${s.last_tick}`; }
 }
+// The inspector: the main selected robot in full, the pinned ones in a line each.
+const fmt = (v) => (typeof v === 'number' ? (Number.isInteger(v) ? String(v) : v.toFixed(3)) : JSON.stringify(v));
+function deviceLine(d) {
+  const fields = Object.entries(d).filter(([k]) => k !== 'name');
+  if (d.shown === false) return `  ${d.name}  (not shown by the viewer)`;
+  const text = fields.map(([k, v]) => {
+    if (Array.isArray(v) && v.length && typeof v[0] === 'object')
+      return `${k}: ${v.length}` + v.slice(0, 12).map((x) => '\n      ' + Object.entries(x).map(([a, b]) => `${a} ${Array.isArray(b) ? b.join(' ') : fmt(b)}`).join('  ')).join('');
+    if (Array.isArray(v)) return `${k} ${v.map(fmt).join(' ')}`;
+    return `${k} ${fmt(v)}`;
+  });
+  return `  ${d.name}  ${text.join('  ')}`;
+}
 function showInspector(m) {
+  state.inspectedById[m.id] = m;
+  if (m.id !== state.selected) return renderPinned();
   state.inspected = m;
   $('side').style.display = 'block';
   const lines = [`${m.id} (${m.entity_type}) at tick ${m.tick}`,
     `pose  x ${m.pose.x}  y ${m.pose.y}  z ${m.pose.z}  yaw ${m.pose.yaw}`];
   if (m.leds && m.leds.length) lines.push(`LEDs  ${m.leds.join(' ')}`);
   if (m.wheels_cm_s) lines.push(`wheels  ${m.wheels_cm_s[0]}  ${m.wheels_cm_s[1]} cm/s`);
-  if (m.controller) lines.push(`controller  ${m.controller}`, `sensors  ${m.sensors.join(', ')}`, `actuators  ${m.actuators.join(', ')}`);
+  if (m.controller) {
+    lines.push(`controller  ${m.controller}`);
+    if (m.params && Object.keys(m.params).length) lines.push('parameters  ' + Object.entries(m.params).map(([k, v]) => `${k}=${v}`).join('  '));
+    if (m.readings) { lines.push('sensors'); for (const d of m.readings) lines.push(deviceLine(d)); }
+    else lines.push(`sensors  ${m.sensors.join(', ')}`);
+    if (m.actuator_values) { lines.push('actuators (last values)'); for (const d of m.actuator_values) lines.push(deviceLine(d)); }
+    else lines.push(`actuators  ${m.actuators.join(', ')}`);
+  }
   if (m.fsm) for (const [machine, st] of Object.entries(m.fsm)) lines.push(`FSM ${machine}: ${st}`);
   if (m.transitions && m.transitions.length) {
     lines.push('last transitions:');
     for (const t of m.transitions) lines.push(`  ${t.tick}  ${t.machine}: ${t.from} -> ${t.to} (${t.label})`);
   }
+  if (m.log && m.log.length) { lines.push('log:'); for (const l of m.log) lines.push('  ' + l); }
   $('inspector').textContent = lines.join('\n');
+  drawOverlay(m.overlay || []);
+  renderPinned();
+}
+function renderPinned() {
+  const rows = state.pinned.map((id) => {
+    const m = state.inspectedById[id];
+    if (!m) return `${id}`;
+    return `${id}  x ${m.pose.x.toFixed(3)} y ${m.pose.y.toFixed(3)}` + (m.fsm ? '  ' + Object.entries(m.fsm).map(([a, b]) => `${a}:${b}`).join(' ') : '');
+  });
+  $('pinned').textContent = rows.length ? 'pinned (shift-click):\n' + rows.join('\n') : '';
+}
+// What the selected robot senses, in the world: proximity rays, lines to the LEDs its cameras
+// see, its range-and-bearing links.
+let overlay = null;
+function drawOverlay(segments) {
+  if (overlay) { scene.remove(overlay); overlay.geometry.dispose(); overlay = null; }
+  if (!segments.length) return;
+  const points = [], colors = [];
+  for (const s of segments) {
+    const [r, g, b] = s.color.split(':').map((x) => Number(x) / 255);
+    points.push(new THREE.Vector3(...s.a), new THREE.Vector3(...s.b));
+    colors.push(r, g, b, r, g, b);
+  }
+  const g = new THREE.BufferGeometry().setFromPoints(points);
+  g.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+  overlay = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false }));
+  overlay.renderOrder = 10;
+  scene.add(overlay);
+  state.overlaySegments = segments.length;
+}
+
+// The FSM states: marks' colours, and the population plot with the pinned robots' states.
+function applyFsm(m) {
+  state.fsm.labels = m.labels;
+  if (m.full) state.fsm.of.clear();
+  for (let i = 0; i + 1 < m.changed.length; i += 2) state.fsm.of.set(m.changed[i], m.changed[i + 1]);
+  state.population.push({ tick: state.tick, counts: m.population });
+  if (state.population.length > 300) state.population.shift();
+  const indexOf = (id) => state.scene.entities.findIndex((e) => e.id === id);
+  state.pinnedHistory.push({ tick: state.tick, states: state.pinned.map((id) => state.fsm.of.get(indexOf(id))) });
+  if (state.pinnedHistory.length > 300) state.pinnedHistory.shift();
+  if (state.fsmColors) state.dirty = true;
+  drawPlot();
+}
+function drawPlot() {
+  const canvas = $('plot');
+  const show = state.fsm.labels.length > 0;
+  canvas.style.display = $('legend').style.display = show ? 'block' : 'none';
+  if (!show) return;
+  const ctx = canvas.getContext('2d'), W = canvas.width, H = canvas.height;
+  ctx.clearRect(0, 0, W, H);
+  const rows = state.pinned.length, rowH = rows ? Math.min(10, 40 / rows) : 0, plotH = H - rows * rowH - 4;
+  const samples = state.population;
+  let max = 1;
+  for (const s of samples) for (const v of Object.values(s.counts)) max = Math.max(max, v);
+  const x = (i) => (samples.length > 1 ? (i / (samples.length - 1)) * (W - 4) + 2 : 2);
+  state.fsm.labels.forEach((label, li) => {
+    ctx.strokeStyle = labelColor(li);
+    ctx.beginPath();
+    samples.forEach((s, i) => {
+      const y = plotH - ((s.counts[label] || 0) / max) * (plotH - 4);
+      if (i) ctx.lineTo(x(i), y); else ctx.moveTo(x(i), y);
+    });
+    ctx.stroke();
+  });
+  // The pinned robots' states over the same samples, a row each.
+  state.pinnedHistory.forEach((s, i) => {
+    s.states.forEach((label, r) => {
+      if (label === undefined) return;
+      ctx.fillStyle = labelColor(label);
+      ctx.fillRect(x(i), plotH + 4 + r * rowH, Math.max(1, (W - 4) / Math.max(1, state.pinnedHistory.length - 1)), rowH - 1);
+    });
+  });
+  $('legend').innerHTML = state.fsm.labels.map((l, i) => `<span><i style="background:${labelColor(i)}"></i>${l.replace(/[<&]/g, '')} ${samples.length ? samples[samples.length - 1].counts[l] || 0 : ''}</span>`).join('');
+}
+
+// A controller that threw: the run is paused; the message stays until the run goes on, and its
+// robot is selected.
+function showError(text) {
+  state.error = text;
+  $('error').style.display = text ? 'block' : 'none';
+  $('error').textContent = text ? `the run is paused: ${text}` : '';
+  const robot = text && text.match(/robot '?([A-Za-z0-9_.\-]+)'?/);
+  if (robot && state.scene && state.scene.entities.some((e) => e.id === robot[1])) state.select(robot[1]);
 }
 
 let ws;
@@ -265,7 +445,11 @@ function connect() {
     else if (m.type === 'scene') newScene(m);
     else if (m.type === 'status') showStatus(m);
     else if (m.type === 'inspect') showInspector(m);
-    else note(m.type, m.text);
+    else if (m.type === 'fsm') applyFsm(m);
+    else {
+      if (m.type === 'error') showError(m.text);
+      note(m.type, m.text);
+    }
   };
   ws.onclose = () => { $('status').textContent = 'disconnected (is swarmanoid still running?)'; setTimeout(connect, 2000); };
 }
@@ -280,6 +464,17 @@ $('run').onclick = () => send(`run ${$('run-ticks').value}`);
 $('speed').onchange = () => send(`speed ${$('speed').value}`);
 $('reset').onclick = () => send($('seed').value ? `reset ${$('seed').value}` : 'reset');
 $('top').onclick = topView;
+$('trails').onclick = () => {
+  state.showTrails = !state.showTrails;
+  $('trails').classList.toggle('on', state.showTrails);
+  state.trails.clear();
+  state.dirty = true;
+};
+$('fsm-colors').onclick = () => {
+  state.fsmColors = !state.fsmColors;
+  $('fsm-colors').classList.toggle('on', state.fsmColors);
+  state.dirty = true;
+};
 $('scrubber').oninput = () => send(`seek ${$('scrubber').value}`);
 
 // --- picking, selecting, dragging ---
@@ -309,12 +504,23 @@ state.screenOf = (id) => {
   const r = renderer.domElement.getBoundingClientRect();
   return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
 };
-state.select = (id) => { state.selected = id; send(`select ${id}`); };
+// Selecting: a click selects one robot; shift-click pins more (at most 15), whose FSM states are
+// shown under the plot.
+const sendSelection = () => send(`select ${[state.selected, ...state.pinned].filter((x) => x).join(' ')}`);
+state.select = (id) => { state.selected = id; state.pinned = state.pinned.filter((x) => x !== id); sendSelection(); };
+state.pin = (id) => {
+  if (id === state.selected || state.pinned.includes(id)) state.pinned = state.pinned.filter((x) => x !== id);
+  else if (state.pinned.length < 15) state.pinned.push(id);
+  state.pinnedHistory = [];
+  sendSelection();
+  renderPinned();
+};
 let drag = null;
 renderer.domElement.addEventListener('pointerdown', (e) => {
   const index = entityAt(e.clientX, e.clientY);
   if (index < 0 || !state.scene) return;
   const entity = state.scene.entities[index];
+  if (e.shiftKey) return state.pin(entity.id);
   state.select(entity.id);
   // A paused run's movable entities can be dragged; the server checks the move.
   if (state.status && !state.status.running && state.status.mode !== 'replay' && entity.movable) {
