@@ -411,7 +411,7 @@ int Run(const std::vector<std::string>& args) {
                                                           owned->GetSpace().Entities().size());
     if (!server) {
       record_maker = std::make_unique<webview::SnapshotMaker>(*owned, *record_looks);
-      recorder->Add(std::make_shared<webview::Snapshot>(record_maker->Make(1)), record_looks);
+      recorder->Add(record_maker->MakeShared(1), record_looks);
     }
   }
 #endif
@@ -438,7 +438,7 @@ int Run(const std::vector<std::string>& args) {
     while (serve.empty() && !simulation.IsFinished() && !g_stop_signal) {
       simulation.Step();
 #ifdef SWARMANOID_WEBVIEW
-      if (recorder) recorder->Add(std::make_shared<webview::Snapshot>(record_maker->Make(1)), record_looks);
+      if (recorder) recorder->Add(record_maker->MakeShared(1), record_looks);
 #endif
       if (progress) {
         const auto now = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 #include "simulator/webview/frames.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -202,6 +203,29 @@ EntityPose QuantizePose(double x, double y, double z, double qx, double qy, doub
 
 Snapshot SnapshotMaker::Make(std::uint64_t scene) {
   Snapshot s;
+  Fill(s, scene);
+  return s;
+}
+
+std::shared_ptr<const Snapshot> SnapshotMaker::MakeShared(std::uint64_t scene) {
+  std::shared_ptr<Snapshot> s;
+  for (auto& spare : spare_)
+    if (spare.use_count() == 1) {
+      // The last other holder let it go on another thread: its reads happened before.
+      std::atomic_thread_fence(std::memory_order_acquire);
+      s = spare;
+      break;
+    }
+  if (!s) {
+    s = std::make_shared<Snapshot>();
+    // A few are kept: the recorder's queue and the server hold the others for a while.
+    if (spare_.size() < 8) spare_.push_back(s);
+  }
+  Fill(*s, scene);
+  return s;
+}
+
+void SnapshotMaker::Fill(Snapshot& s, std::uint64_t scene) {
   s.tick = simulation_.Tick();
   s.scene = scene;
   const auto& entities = simulation_.GetSpace().Entities();
@@ -212,15 +236,30 @@ Snapshot SnapshotMaker::Make(std::uint64_t scene) {
     if (i >= kept_.size()) kept_.emplace_back();
     Kept& k = kept_[i];
     // What the look is drawn from: the LED colours and the drawing's other inputs.
-    bool redraw = !k.drawn || !k.known;
+    bool redraw = !k.known;
     if (k.known) {
-      digest_.clear();
-      if (e.leds)
-        for (const auto& led : e.leds->leds) digest_.append(reinterpret_cast<const char*>(&led.color), sizeof led.color);
+      // The LEDs' colours, copied in place (the hot part: every entity, every tick).
+      const std::size_t leds = e.leds ? e.leds->leds.size() : 0;
+      digest_.resize(leds * sizeof(Color));
+      for (std::size_t l = 0; l < leds; ++l)
+        std::memcpy(digest_.data() + l * sizeof(Color), &e.leds->leds[l].color, sizeof(Color));
       if (k.inputs) k.inputs(digest_);
-      if (digest_ != k.digest) {
-        redraw = true;
+      if (!k.drawn || digest_ != k.digest) {
         k.digest = digest_;
+        // Drawn before, by another entity of the same type and shape or by this one?
+        const sim::Shape& shape = e.body.shape;
+        key_.assign(reinterpret_cast<const char*>(&k.drawing), sizeof k.drawing);
+        for (double v : {shape.radius, shape.height, shape.size.x(), shape.size.y(), shape.size.z()})
+          key_.append(reinterpret_cast<const char*>(&v), sizeof v);
+        key_ += static_cast<char>(shape.kind == sim::Shape::Kind::kBox);
+        key_ += static_cast<char>(e.body.movable);
+        key_ += digest_;
+        if (auto it = drawn_looks_.find(key_); it != drawn_looks_.end()) {
+          k.look = it->second;
+          k.drawn = true;
+        } else {
+          redraw = true;
+        }
       }
     }
     if (redraw) {
@@ -232,12 +271,14 @@ Snapshot SnapshotMaker::Make(std::uint64_t scene) {
       k.look = looks_.Intern(canvas_->End());
       k.drawn = true;
       ++drawn_;
+      // Only looks drawn from a digest are kept by it (a bounded number: a swarm whose looks never
+      // repeat would otherwise fill the memory).
+      if (k.known && drawn_looks_.size() < 100'000) drawn_looks_.emplace(key_, k.look);
     }
     const auto& q = e.body.orientation;
     s.poses[i] = QuantizePose(e.body.position.x(), e.body.position.y(), e.body.position.z(), q.x(), q.y(), q.z(),
                               q.w(), k.look);
   }
-  return s;
 }
 
 std::size_t EncodeFrame(const Snapshot& snapshot, const LookTable& looks, ClientView& view, bool key,

@@ -82,6 +82,8 @@ class SnapshotMaker {
   SnapshotMaker(const sim::Simulation& simulation, LookTable& looks);
   ~SnapshotMaker();
   Snapshot Make(std::uint64_t scene);
+  // The same in a shared snapshot, reusing one nobody holds any more (no allocation per tick).
+  std::shared_ptr<const Snapshot> MakeShared(std::uint64_t scene);
   // Entities drawn so far (tests: an unchanged look is not drawn again).
   std::uint64_t Drawn() const { return drawn_; }
 
@@ -96,7 +98,13 @@ class SnapshotMaker {
     std::uint32_t look = 0;
     bool drawn = false;
   };
+  void Fill(Snapshot& s, std::uint64_t scene);
   std::vector<Kept> kept_;  // by entity index
+  // Looks already drawn, by what they were drawn from (the drawing, the body's shape, the
+  // digest): an entity whose LEDs go back and forth between two colours is drawn twice.
+  std::unordered_map<std::string, std::uint32_t> drawn_looks_;
+  std::string key_;
+  std::vector<std::shared_ptr<Snapshot>> spare_;
   std::vector<std::unique_ptr<sim::EntityDrawing>> drawings_;
   std::unique_ptr<LookCanvas> canvas_;
   std::string digest_;

@@ -118,7 +118,7 @@ std::unique_ptr<sim::Simulation> ServeLive(Server& server, LiveOptions options) 
   auto last_publish = Clock::now() - std::chrono::seconds(1);
   auto publish = [&] {
     last_publish = Clock::now();
-    auto snapshot = std::make_shared<Snapshot>(maker->Make(scene));
+    auto snapshot = maker->MakeShared(scene);
     if (recorder) recorder->Add(snapshot, looks);
     server.Publish(std::move(snapshot));
   };

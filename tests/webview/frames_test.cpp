@@ -93,12 +93,13 @@ TEST_CASE("an entity is drawn again only when what its look is drawn from change
   webview::LookTable looks;
   webview::SnapshotMaker maker(*s, looks);
   maker.Make(1);
-  CHECK(maker.Drawn() == 3);
+  // Three foot-bots drawn from the same parts: drawn once.
+  CHECK(maker.Drawn() == 1);
   // Moving changes the pose, not the look: nothing is drawn.
   s->Step();
   s->Step();
   maker.Make(1);
-  CHECK(maker.Drawn() == 3);
+  CHECK(maker.Drawn() == 1);
   // The look the maker keeps is the one a fresh drawing makes, whatever changed: the LED ring,
   // the turret, the beacon.
   auto same_as_fresh = [&](const webview::Snapshot& kept) {
@@ -112,15 +113,19 @@ TEST_CASE("an entity is drawn again only when what its look is drawn from change
   sim::Entity& fb1 = *s->GetSpace().Find("fb1");
   fb1.leds->leds[5].color = Color::Green();
   CHECK(same_as_fresh(maker.Make(1)));
-  CHECK(maker.Drawn() == 4);
+  CHECK(maker.Drawn() == 2);
   fb1.FindPart<sim::GripperMountPart>()->rotation = math::Radians(1.0);
   CHECK(same_as_fresh(maker.Make(1)));
-  CHECK(maker.Drawn() == 5);
+  CHECK(maker.Drawn() == 3);
   s->GetSpace().Find("fb2")->FindPart<sim::SingleLEDPart>()->color = Color::Blue();
   CHECK(same_as_fresh(maker.Make(1)));
-  CHECK(maker.Drawn() == 6);
+  CHECK(maker.Drawn() == 4);
   maker.Make(1);
-  CHECK(maker.Drawn() == 6);
+  CHECK(maker.Drawn() == 4);
+  // Back to a look drawn before: not drawn again.
+  s->GetSpace().Find("fb2")->FindPart<sim::SingleLEDPart>()->color = Color::Black();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 4);
 }
 
 TEST_CASE("a frame that does not hold together is refused, not read past its end", "[webview]") {

@@ -70,8 +70,13 @@ class FootBotDrawing final : public sim::EntityDrawing {
     const auto* beacon = e.FindPart<sim::SingleLEDPart>();
     return [mount, jaws, link, beacon, &e](std::string& d) {
       auto put = [&d](const auto& v) { d.append(reinterpret_cast<const char*>(&v), sizeof v); };
-      if (mount) put(mount->rotation.Value());
-      if (jaws) put(jaws->aperture.Value());
+      // The common case in one append: turret, jaws and beacon.
+      struct {
+        double rotation, aperture;
+        Color beacon;
+      } state{mount ? mount->rotation.Value() : 0.0, jaws ? jaws->aperture.Value() : 0.0,
+              beacon ? beacon->color : Color::Black()};
+      d.append(reinterpret_cast<const char*>(&state), 2 * sizeof(double) + sizeof(Color));
       if (link && link->gripped) {
         // The line to what it holds, drawn in the body frame, runs from the turret to the held body.
         put(link->gripped->body.position.x());
@@ -80,7 +85,6 @@ class FootBotDrawing final : public sim::EntityDrawing {
                          e.body.orientation.z(), e.body.orientation.w()})
           put(v);
       }
-      if (beacon) put(beacon->color);
     };
   }
 };
