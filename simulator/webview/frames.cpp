@@ -187,8 +187,10 @@ SnapshotMaker::~SnapshotMaker() = default;
 
 EntityPose QuantizePose(double x, double y, double z, double qx, double qy, double qz, double qw, std::uint32_t look) {
   EntityPose p;
-  auto mm = [](double v) { return static_cast<std::int32_t>(std::lround(std::clamp(v, -2.0e6, 2.0e6) * 1000.0)); };
-  auto unit = [](double v) { return static_cast<std::int16_t>(std::lround(std::clamp(v, -1.0, 1.0) * 32767.0)); };
+  // Rounded half away from zero, as std::lround, without its call (every entity, every tick).
+  auto round = [](double v) { return v + (v >= 0 ? 0.5 : -0.5); };
+  auto mm = [&](double v) { return static_cast<std::int32_t>(round(std::clamp(v, -2.0e6, 2.0e6) * 1000.0)); };
+  auto unit = [&](double v) { return static_cast<std::int16_t>(round(std::clamp(v, -1.0, 1.0) * 32767.0)); };
   p.x_mm = mm(x);
   p.y_mm = mm(y);
   p.z_mm = mm(z);
@@ -232,6 +234,14 @@ void SnapshotMaker::Fill(Snapshot& s, std::uint64_t scene) {
   s.poses.resize(entities.size());
   for (std::size_t i = 0; i < entities.size(); ++i) {
     const sim::Entity& e = *entities[i];
+    // The loop waits on memory (each entity, its LEDs and parts are apart on the heap): what the
+    // entities a few ahead are made of is fetched meanwhile.
+    if (i + 8 < entities.size()) __builtin_prefetch(entities[i + 8].get());
+    if (i + 4 < entities.size() && entities[i + 4]->leds) {
+      const auto& ahead = entities[i + 4]->leds->leds;
+      const char* p = reinterpret_cast<const char*>(ahead.data());
+      for (std::size_t b = 0; b < ahead.size() * sizeof(ahead[0]); b += 64) __builtin_prefetch(p + b);
+    }
     // An entity added after the maker was made (none today) is drawn every tick.
     if (i >= kept_.size()) kept_.emplace_back();
     Kept& k = kept_[i];
