@@ -138,6 +138,10 @@ async function live() {
   check(inspected.tick === stepped.tick, `clicking fb0 opens its inspector at tick ${inspected.tick}`);
   const inspectorText = await page.$eval('#inspector', (e) => e.textContent);
   check(inspectorText.includes(`x ${inspected.pose.x}`), 'the inspector shows the pose');
+  check(/footbot_proximity  values( [0-9.]+){24}/.test(inspectorText) && /differential_steering  velocity_cm_s/.test(inspectorText),
+    'the inspector shows the proximity readings and the wheels\' last command');
+  await page.waitForFunction(() => window.viewer.overlaySegments >= 24, { timeout: 10000 });
+  console.log('ok: the selected robot\'s 24 proximity rays are drawn');
 
   const shot = path.join(work, 'live.png');
   await page.screenshot({ path: shot });
@@ -166,6 +170,12 @@ async function live() {
   const refusal = await page.evaluate(() => window.viewer.lastMessage);
   check(refusal.kind === 'refused' && refusal.text.includes(`would overlap '${target.id}'`),
     `dragging fb0 onto ${target.id} is refused: "${refusal.text}"`);
+  // Trails and FSM colours: drawn while the run goes on.
+  await page.click('#trails');
+  await page.click('#fsm-colors');
+  await page.click('#play');
+  await page.waitForFunction(() => [...window.viewer.trails.values()].some((t) => t.length >= 6), { timeout: 20000 });
+  console.log('ok: trails follow the robots');
   check(errors.length === 0, `no script errors on the page ${errors.join('; ')}`);
 
   // The simulator's own output for that tick: the text output's row of fb0 (written when the
