@@ -132,7 +132,8 @@ if (only.includes('page')) {
   const puppeteer = require('puppeteer-core');
   for (const n of fpsSizes) {
     const { child, host } = await serve(n);
-    const browser = await puppeteer.launch({ executablePath: 'chromium', headless: true,
+    const chromium = ['chromium', 'chromium-browser'].map((c) => spawnSync('sh', ['-c', `command -v ${c}`]).stdout.toString().trim()).find((p) => p);
+    const browser = await puppeteer.launch({ executablePath: chromium, headless: true,
       args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'], defaultViewport: { width: 1280, height: 720 } });
     const page = await browser.newPage();
     await page.goto(`http://${host}/`);
