@@ -49,6 +49,13 @@ class EPuckDrawing final : public sim::EntityDrawing {
     }
     c.Leds(e, f, 0.0035 * k);
   }
+  // Draw reads, besides the body and the LEDs, the camera mount's offset.
+  LookInputs LookInputsOf(const sim::Entity& e) const override {
+    const auto* camera = e.FindPart<sim::CameraMountPart>();
+    return [camera](std::string& d) {
+      if (camera) d.append(reinterpret_cast<const char*>(camera->offset_m.data()), 3 * sizeof(double));
+    };
+  }
 };
 
 }  // namespace

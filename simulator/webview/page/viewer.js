@@ -414,11 +414,13 @@ function drawPlot() {
     ctx.stroke();
   });
   // The pinned robots' states over the same samples, a row each.
+  // (Aligned on the right with the plot: they start when the robots were pinned.)
+  const offset = samples.length - state.pinnedHistory.length;
   state.pinnedHistory.forEach((s, i) => {
     s.states.forEach((label, r) => {
       if (label === undefined) return;
       ctx.fillStyle = labelColor(label);
-      ctx.fillRect(x(i), plotH + 4 + r * rowH, Math.max(1, (W - 4) / Math.max(1, state.pinnedHistory.length - 1)), rowH - 1);
+      ctx.fillRect(x(i + offset), plotH + 4 + r * rowH, Math.max(1, (W - 4) / Math.max(1, samples.length - 1)), rowH - 1);
     });
   });
   $('legend').innerHTML = state.fsm.labels.map((l, i) => `<span><i style="background:${labelColor(i)}"></i>${l.replace(/[<&]/g, '')} ${samples.length ? samples[samples.length - 1].counts[l] || 0 : ''}</span>`).join('');
