@@ -1,5 +1,6 @@
 #include "simulator/webview/frames.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -41,6 +42,8 @@ struct Reader {
 
 // Rounded to 0.1 mm (or 1e-4 of a unit quaternion): the same look gives the same bytes.
 float Round(double v) { return static_cast<float>(std::round(v * 1e4) / 1e4); }
+
+}  // namespace
 
 // A Canvas that writes the solids it is given into a look, in the body frame of the entity
 // being drawn.
@@ -118,8 +121,6 @@ class LookCanvas final : public sim::Canvas {
   std::uint16_t count_ = 0;
 };
 
-}  // namespace
-
 std::uint32_t LookTable::Intern(const std::string& bytes) {
   std::lock_guard lock(mutex_);
   auto it = ids_.find(bytes);
@@ -157,7 +158,7 @@ std::size_t LookTable::Size() const {
 }
 
 SnapshotMaker::SnapshotMaker(const sim::Simulation& simulation, LookTable& looks)
-    : simulation_(simulation), looks_(looks) {
+    : simulation_(simulation), looks_(looks), canvas_(std::make_unique<LookCanvas>(simulation)) {
   std::unordered_map<std::string, const sim::EntityDrawing*> by_type;
   auto& registry = const_cast<sim::Simulation&>(simulation).Registry();
   for (const auto& e : simulation.GetSpace().Entities()) {
@@ -170,7 +171,15 @@ SnapshotMaker::SnapshotMaker(const sim::Simulation& simulation, LookTable& looks
       }
       it = by_type.emplace(e->Type(), drawing).first;
     }
-    drawing_of_.push_back(it->second);
+    Kept k;
+    k.drawing = it->second;
+    if (k.drawing) {
+      k.inputs = k.drawing->LookInputsOf(*e);
+      k.known = static_cast<bool>(k.inputs);
+    } else {
+      k.known = true;  // the body shape and the LEDs (DrawBodyShape)
+    }
+    kept_.push_back(std::move(k));
   }
 }
 
@@ -178,8 +187,10 @@ SnapshotMaker::~SnapshotMaker() = default;
 
 EntityPose QuantizePose(double x, double y, double z, double qx, double qy, double qz, double qw, std::uint32_t look) {
   EntityPose p;
-  auto mm = [](double v) { return static_cast<std::int32_t>(std::lround(std::clamp(v, -2.0e6, 2.0e6) * 1000.0)); };
-  auto unit = [](double v) { return static_cast<std::int16_t>(std::lround(std::clamp(v, -1.0, 1.0) * 32767.0)); };
+  // Rounded half away from zero, as std::lround, without its call (every entity, every tick).
+  auto round = [](double v) { return v + (v >= 0 ? 0.5 : -0.5); };
+  auto mm = [&](double v) { return static_cast<std::int32_t>(round(std::clamp(v, -2.0e6, 2.0e6) * 1000.0)); };
+  auto unit = [&](double v) { return static_cast<std::int16_t>(round(std::clamp(v, -1.0, 1.0) * 32767.0)); };
   p.x_mm = mm(x);
   p.y_mm = mm(y);
   p.z_mm = mm(z);
@@ -192,35 +203,92 @@ EntityPose QuantizePose(double x, double y, double z, double qx, double qy, doub
   return p;
 }
 
-Snapshot SnapshotMaker::Make(std::uint64_t scene) const {
+Snapshot SnapshotMaker::Make(std::uint64_t scene) {
   Snapshot s;
+  Fill(s, scene);
+  return s;
+}
+
+std::shared_ptr<const Snapshot> SnapshotMaker::MakeShared(std::uint64_t scene) {
+  std::shared_ptr<Snapshot> s;
+  for (auto& spare : spare_)
+    if (spare.use_count() == 1) {
+      // The last other holder let it go on another thread: its reads happened before.
+      std::atomic_thread_fence(std::memory_order_acquire);
+      s = spare;
+      break;
+    }
+  if (!s) {
+    s = std::make_shared<Snapshot>();
+    // A few are kept: the recorder's queue and the server hold the others for a while.
+    if (spare_.size() < 8) spare_.push_back(s);
+  }
+  Fill(*s, scene);
+  return s;
+}
+
+void SnapshotMaker::Fill(Snapshot& s, std::uint64_t scene) {
   s.tick = simulation_.Tick();
   s.scene = scene;
   const auto& entities = simulation_.GetSpace().Entities();
   s.poses.resize(entities.size());
-  LookCanvas canvas(simulation_);
   for (std::size_t i = 0; i < entities.size(); ++i) {
     const sim::Entity& e = *entities[i];
-    canvas.Begin(e);
-    if (i < drawing_of_.size() && drawing_of_[i])
-      drawing_of_[i]->Draw(canvas, e);
-    else
-      sim::DrawBodyShape(canvas, e);
-    if (last_bytes_.size() != entities.size()) {
-      last_bytes_.assign(entities.size(), std::string());
-      last_look_.assign(entities.size(), 0);
+    // The loop waits on memory (each entity, its LEDs and parts are apart on the heap): what the
+    // entities a few ahead are made of is fetched meanwhile.
+    if (i + 8 < entities.size()) __builtin_prefetch(entities[i + 8].get());
+    if (i + 4 < entities.size() && entities[i + 4]->leds) {
+      const auto& ahead = entities[i + 4]->leds->leds;
+      const char* p = reinterpret_cast<const char*>(ahead.data());
+      for (std::size_t b = 0; b < ahead.size() * sizeof(ahead[0]); b += 64) __builtin_prefetch(p + b);
     }
-    const std::string& bytes = canvas.End();
-    if (last_bytes_[i].empty() || bytes != last_bytes_[i]) {
-      last_look_[i] = looks_.Intern(bytes);
-      last_bytes_[i] = bytes;
+    // An entity added after the maker was made (none today) is drawn every tick.
+    if (i >= kept_.size()) kept_.emplace_back();
+    Kept& k = kept_[i];
+    // What the look is drawn from: the LED colours and the drawing's other inputs.
+    bool redraw = !k.known;
+    if (k.known) {
+      // The LEDs' colours, copied in place (the hot part: every entity, every tick).
+      const std::size_t leds = e.leds ? e.leds->leds.size() : 0;
+      digest_.resize(leds * sizeof(Color));
+      for (std::size_t l = 0; l < leds; ++l)
+        std::memcpy(digest_.data() + l * sizeof(Color), &e.leds->leds[l].color, sizeof(Color));
+      if (k.inputs) k.inputs(digest_);
+      if (!k.drawn || digest_ != k.digest) {
+        k.digest = digest_;
+        // Drawn before, by another entity of the same type and shape or by this one?
+        const sim::Shape& shape = e.body.shape;
+        key_.assign(reinterpret_cast<const char*>(&k.drawing), sizeof k.drawing);
+        for (double v : {shape.radius, shape.height, shape.size.x(), shape.size.y(), shape.size.z()})
+          key_.append(reinterpret_cast<const char*>(&v), sizeof v);
+        key_ += static_cast<char>(shape.kind == sim::Shape::Kind::kBox);
+        key_ += static_cast<char>(e.body.movable);
+        key_ += digest_;
+        if (auto it = drawn_looks_.find(key_); it != drawn_looks_.end()) {
+          k.look = it->second;
+          k.drawn = true;
+        } else {
+          redraw = true;
+        }
+      }
     }
-    const std::uint32_t look = last_look_[i];
+    if (redraw) {
+      canvas_->Begin(e);
+      if (k.drawing)
+        k.drawing->Draw(*canvas_, e);
+      else
+        sim::DrawBodyShape(*canvas_, e);
+      k.look = looks_.Intern(canvas_->End());
+      k.drawn = true;
+      ++drawn_;
+      // Only looks drawn from a digest are kept by it (a bounded number: a swarm whose looks never
+      // repeat would otherwise fill the memory).
+      if (k.known && drawn_looks_.size() < 100'000) drawn_looks_.emplace(key_, k.look);
+    }
     const auto& q = e.body.orientation;
     s.poses[i] = QuantizePose(e.body.position.x(), e.body.position.y(), e.body.position.z(), q.x(), q.y(), q.z(),
-                              q.w(), look);
+                              q.w(), k.look);
   }
-  return s;
 }
 
 std::size_t EncodeFrame(const Snapshot& snapshot, const LookTable& looks, ClientView& view, bool key,
