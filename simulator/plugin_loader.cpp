@@ -1,4 +1,5 @@
 #include "simulator/plugin_loader.h"
+#include "simulator/plugin_path.h"
 
 #include <dlfcn.h>
 #include <sys/stat.h>
@@ -54,16 +55,34 @@ PluginLoader::~PluginLoader() {
   registry_.Clear();
 }
 
-std::vector<std::string> PluginLoader::SearchDirs(const std::string& xml_dir) const {
-  // The plugin folders first: a library beside an experiment file that someone sent cannot
-  // stand in for an installed one of the same name.
+std::vector<std::string> PluginPathFolders() {
   std::vector<std::string> dirs;
   if (const char* env = std::getenv("SWARMANOID_PLUGIN_PATH")) {
     std::stringstream ss(env);
     std::string d;
-    while (std::getline(ss, d, ':'))
-      if (!d.empty()) dirs.push_back(d);
+    while (std::getline(ss, d, ':')) {
+      if (d.empty()) continue;
+      // A relative folder is relative to the current folder now, not to wherever a library
+      // path made from it is opened (a batch's runs start in their own folders).
+      std::error_code ec;
+      const fs::path absolute = fs::absolute(d, ec);
+      dirs.push_back(ec ? d : absolute.lexically_normal().string());
+    }
   }
+  return dirs;
+}
+
+void MakePluginPathAbsolute() {
+  if (!std::getenv("SWARMANOID_PLUGIN_PATH")) return;
+  std::string value;
+  for (const auto& d : PluginPathFolders()) value += (value.empty() ? "" : ":") + d;
+  ::setenv("SWARMANOID_PLUGIN_PATH", value.c_str(), 1);
+}
+
+std::vector<std::string> PluginLoader::SearchDirs(const std::string& xml_dir) const {
+  // The plugin folders first: a library beside an experiment file that someone sent cannot
+  // stand in for an installed one of the same name.
+  std::vector<std::string> dirs = PluginPathFolders();
   for (const char* d : {SWARMANOID_BUILD_PLUGIN_DIR, SWARMANOID_INSTALL_PLUGIN_DIR})
     if (*d) dirs.emplace_back(d);
   if (!xml_dir.empty()) dirs.push_back(xml_dir);

@@ -25,6 +25,7 @@
 #include "common/utility/csv.h"
 #include "common/utility/errors.h"
 #include "simulator/plugin_loader.h"
+#include "simulator/plugin_path.h"
 
 namespace fs = std::filesystem;
 
@@ -773,6 +774,8 @@ bool ReadRunResult(const std::string& path, RunResult& r) {
 }
 
 int Batch(const std::vector<std::string>& args) {
+  // The runs start in their own folders: a relative plugin folder must mean the same there.
+  sim::MakePluginPathAbsolute();
   Options o;
   try {
     for (std::size_t i = 0; i < args.size(); ++i) {
