@@ -19,7 +19,7 @@ set(SWARMANOID_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set(SWARMANOID_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
 set(SWARMANOID_PYTHON_MODULE_DIR ${SWARMANOID_PYTHON_DIR} CACHE INTERNAL "where the package is built")
 
-pybind11_add_module(_swarmanoid MODULE module.cpp devices.cpp)
+pybind11_add_module(_swarmanoid MODULE module.cpp devices.cpp recording.cpp)
 target_link_libraries(_swarmanoid PRIVATE swarmanoid_simulator)
 target_include_directories(_swarmanoid PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(_swarmanoid PROPERTIES

@@ -20,8 +20,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -33,6 +35,7 @@
 #include "common/control_interface/ci_range_and_bearing_sensor.h"
 #include "simulator/entity.h"
 #include "simulator/python/devices.h"
+#include "simulator/python/recording.h"
 #include "simulator/simulation.h"
 
 namespace py = pybind11;
@@ -259,6 +262,7 @@ class Core {
     RegisterControllers();
     simulation_->Load(doc, options);
     Cache();
+    fsm_.Reset(*simulation_);
   }
 
   ~Core() {
@@ -303,6 +307,8 @@ class Core {
       py::gil_scoped_release release;
       link_->rows.clear();
       simulation_->Reset(s);
+      fsm_.Reset(*simulation_);
+      if (recorder_.On()) recorder_.Start(recorder_.Options(), *simulation_, fsm_);
     }
     Rebind();
     tick_ = 0;
@@ -416,6 +422,75 @@ class Core {
     return d;
   }
 
+  // --- Records (recording.h) ---
+  // Robots per (machine, state) now.
+  std::vector<std::tuple<std::string, std::string, std::int64_t>> FsmPopulationsNow() {
+    auto lock = Lock();
+    std::vector<std::tuple<std::string, std::string, std::int64_t>> out;
+    for (const auto& c : fsm_.Counts()) out.emplace_back(fsm_.Machines()[c.machine], fsm_.States()[c.state], c.robots);
+    return out;
+  }
+  // Starts recording (again) from this tick; period 0 stops.
+  void Record(std::uint64_t period, bool poses, bool leds, bool results, bool fsm) {
+    auto lock = Lock();
+    if (period == 0) {
+      recorder_.Stop();
+      return;
+    }
+    py::gil_scoped_release release;
+    recorder_.Start({.period = period, .poses = poses, .leds = leds, .results = results, .fsm = fsm}, *simulation_,
+                    fsm_);
+  }
+  bool Recording() {
+    auto lock = Lock();
+    return recorder_.On();
+  }
+  // The record as numpy arrays (copies): see Simulation.history.
+  py::dict History() {
+    auto lock = Lock();
+    const Recorder& r = recorder_;
+    const auto rows = static_cast<py::ssize_t>(r.ticks.size());
+    const auto entities = static_cast<py::ssize_t>(ids_.size());
+    py::dict d;
+    d["tick"] = py::array_t<std::uint64_t>(rows, r.ticks.data());
+    d["period"] = r.Options().period;
+    if (r.Options().poses) d["poses"] = py::array_t<double>({rows, entities, py::ssize_t{4}}, r.poses.data());
+    if (r.Options().leds) {
+      const auto per = static_cast<py::ssize_t>(r.leds_per_entity);
+      d["leds"] = py::array_t<std::uint8_t>({rows, entities, per, py::ssize_t{3}}, r.leds.data());
+      d["led_count"] = py::array_t<std::uint32_t>(entities, r.led_counts.data());
+    }
+    if (r.Options().results) {
+      py::dict results;
+      for (std::size_t k = 0; k < r.result_names.size(); ++k)
+        results[py::str(r.result_names[k])] = py::array_t<double>(rows, r.results[k].data());
+      d["results"] = results;
+    }
+    if (r.Options().fsm) {
+      py::dict fsm;
+      for (std::size_t k = 0; k < r.fsm_columns.size(); ++k) {
+        const py::str machine(r.fsm_columns[k].first);
+        if (!fsm.contains(machine)) fsm[machine] = py::dict();
+        py::dict states = fsm[machine];
+        states[py::str(r.fsm_columns[k].second)] = py::array_t<std::int64_t>(rows, r.fsm_counts[k].data());
+      }
+      d["fsm"] = fsm;
+    }
+    const auto& robots = simulation_->GetSpace().Robots();
+    std::vector<std::string> robot_ids;
+    robot_ids.reserve(r.change_robots.size());
+    for (std::size_t k : r.change_robots) robot_ids.push_back(robots[k]->Id());
+    py::dict changes;
+    changes["tick"] = py::array_t<std::uint64_t>(static_cast<py::ssize_t>(r.change_ticks.size()), r.change_ticks.data());
+    changes["id"] = robot_ids;
+    changes["machine"] = r.change_machines;
+    changes["from"] = r.change_from;
+    changes["to"] = r.change_to;
+    changes["label"] = r.change_labels;
+    d["state_changes"] = changes;
+    return d;
+  }
+
   // --- The vectorised environment ---
   // Binds every <python_batch_controller> robot's devices to observation and action columns;
   // returns (robot ids, observation columns, action columns), each column "device/name".
@@ -451,6 +526,7 @@ class Core {
       stepping_ = true;
       try {
         simulation_->Step();
+        AfterTick();
         tick_ = simulation_->Tick();
         finished = simulation_->IsFinished();
         if (!finished) simulation_->Sense();
@@ -476,6 +552,12 @@ class Core {
       lock.lock();
     }
     return lock;
+  }
+
+  // After each tick: the FSM states followed, the record kept.
+  void AfterTick() {
+    fsm_.Note(simulation_->StateChanges());
+    recorder_.AfterTick(*simulation_, fsm_);
   }
 
   void RequireRunning() const {
@@ -504,6 +586,7 @@ class Core {
       try {
         while (done < n && !simulation_->IsFinished() && !interrupt_) {
           simulation_->Step();
+          AfterTick();
           ++done;
           tick_ = simulation_->Tick();
           // Ctrl-C: Python's handler runs only when asked, with the GIL.
@@ -630,6 +713,8 @@ class Core {
   bool bound_ = false;
   std::vector<std::string> batch_ids_, obs_columns_, action_columns_;
   std::size_t obs_size_ = 0;
+  FsmPopulations fsm_;
+  Recorder recorder_;
 };
 
 // --- Exceptions -------------------------------------------------------------------------------
@@ -764,6 +849,11 @@ PYBIND11_MODULE(_swarmanoid, m) {
       .def("results", &Core::Results)
       .def("profile", &Core::Profile)
       .def("info", &Core::Info)
+      .def("fsm_populations", &Core::FsmPopulationsNow)
+      .def("record", &Core::Record, py::arg("period"), py::arg("poses"), py::arg("leds"), py::arg("results"),
+           py::arg("fsm"))
+      .def_property_readonly("recording", &Core::Recording)
+      .def("history", &Core::History)
       .def("batch_bind", &Core::BatchBind)
       .def("batch_observe", &Core::BatchObserve)
       .def("batch_step", &Core::BatchStep);

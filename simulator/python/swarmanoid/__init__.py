@@ -163,6 +163,83 @@ class Simulation:
         """The last tick's FSM state changes: (robot id, machine, from, to, label) tuples."""
         return self._core.state_changes()
 
+    def fsm_populations(self):
+        """How many robots are in each state of each state machine now: {machine: {state:
+        count}}, machines and states in the order they first appeared. A machine reports its
+        changes only: a robot that has not changed state yet counts in its machine's start state
+        (the state the first change of that machine by a robot of the same controller entry
+        left); a machine appears once one of its robots has changed state."""
+        out = {}
+        for machine, state, count in self._core.fsm_populations():
+            out.setdefault(machine, {})[state] = count
+        return out
+
+    # --- records ---
+    def record(self, period=1, *, poses=True, leds=False, results=True, fsm=True):
+        """Records the run from this tick on, every `period` ticks (this tick too when it is a
+        multiple of `period`), in memory: what the text output writes (poses; LED colours with
+        leds=True; every FSM state change), the loop functions' results and the FSM populations.
+        Forgets an earlier record; reset() starts it again at tick 0; record(0) stops it.
+        Memory: 32 bytes per entity per recorded tick for the poses, 3 per LED with leds=True."""
+        period = int(period)
+        if period < 0:
+            raise ValueError(f"period must be >= 0 ticks, not {period}")
+        self._core.record(period, bool(poses), bool(leds), bool(results), bool(fsm))
+
+    @property
+    def recording(self):
+        return self._core.recording
+
+    def history(self, form="arrays"):
+        """The record (see record()), as copies.
+
+        form="arrays": a dict of numpy arrays, one row per recorded tick:
+            tick (T,); id, type (E,): the entities in the experiment's order;
+            x, y, z, yaw (T, E) in m and rad; with leds=True, leds (T, E, L, 3) uint8 and
+            led_count (E,) (the colours past an entity's count are 0);
+            results {name: (T,)} (NaN where the loop functions did not report it);
+            fsm {machine: {state: (T,) robots}};
+            state_changes {tick, id, machine, from, to, label}: every change, each an array.
+        form="table": plain dicts of equal-length numpy columns, one per table, in the text
+            output's layout: poses (tick, id, type, x, y, z, yaw[, leds as "r:g:b|..."]),
+            state_changes (tick, id, machine, from, to, label), results (tick, one column per
+            name), fsm (tick, machine, state, robots).
+        form="frame": the same tables as pandas DataFrames (pandas is needed for this form only).
+        """
+        if form not in ("arrays", "table", "frame"):
+            raise ValueError(f"form must be 'arrays', 'table' or 'frame', not {form!r}")
+        raw = self._core.history()
+        ticks = raw["tick"].astype(np.int64)
+        ids = np.array(self._ids)
+        types = np.array(list(self._core.types))
+        arrays = {"tick": ticks, "id": ids, "type": types}
+        if "poses" in raw:
+            poses = raw["poses"]
+            for k, name in enumerate(("x", "y", "z", "yaw")):
+                arrays[name] = np.ascontiguousarray(poses[:, :, k])
+        if "leds" in raw:
+            arrays["leds"] = raw["leds"]
+            arrays["led_count"] = raw["led_count"].astype(np.int64)
+        if "results" in raw:
+            arrays["results"] = dict(raw["results"])
+        if "fsm" in raw:
+            arrays["fsm"] = {m: dict(states) for m, states in raw["fsm"].items()}
+        c = raw["state_changes"]
+        arrays["state_changes"] = {
+            "tick": c["tick"].astype(np.int64),
+            **{k: np.array(c[k], dtype=str) for k in ("id", "machine", "from", "to", "label")}}
+        if form == "arrays":
+            return arrays
+        tables = _tables(arrays)
+        if form == "table":
+            return tables
+        try:
+            import pandas
+        except ImportError:
+            raise ImportError("history(form='frame') needs pandas, which is not installed; "
+                              "form='table' gives the same tables as dicts of numpy arrays") from None
+        return {name: pandas.DataFrame(table) for name, table in tables.items()}
+
     def profile(self):
         """Seconds spent in each phase so far (with profile=True)."""
         return dict(self._core.profile())
@@ -170,6 +247,39 @@ class Simulation:
     def __repr__(self):
         info = self.info
         return f"<swarmanoid.Simulation {info['file']} tick {self.tick} seed {self.seed}>"
+
+
+def _tables(a):
+    """The long tables of a history's arrays (Simulation.history(form="table"))."""
+    t, e = len(a["tick"]), len(a["id"])
+    tables = {}
+    poses = {"tick": np.repeat(a["tick"], e), "id": np.tile(a["id"], t), "type": np.tile(a["type"], t)}
+    if "x" in a:
+        for name in ("x", "y", "z", "yaw"):
+            poses[name] = a[name].reshape(-1)
+    if "leds" in a:
+        # As the text output writes them: r:g:b per LED, separated by '|'; "" without LEDs.
+        counts = a["led_count"]
+        rings = []
+        for row in a["leds"]:
+            for i, ring in enumerate(row):
+                rings.append("|".join(f"{r}:{g}:{b}" for r, g, b in ring[:counts[i]].tolist()))
+        poses["leds"] = np.array(rings, dtype=str)
+    tables["poses"] = poses
+    tables["state_changes"] = dict(a["state_changes"])
+    if "results" in a:
+        tables["results"] = {"tick": a["tick"], **a["results"]}
+    if "fsm" in a:
+        columns = [(m, s, counts) for m, states in a["fsm"].items() for s, counts in states.items()]
+        k = len(columns)
+        tables["fsm"] = {
+            "tick": np.repeat(a["tick"], k),
+            "machine": np.array([m for m, _, _ in columns] * t, dtype=str),
+            "state": np.array([s for _, s, _ in columns] * t, dtype=str),
+            "robots": (np.stack([c for _, _, c in columns], axis=1).reshape(-1) if k
+                       else np.zeros(0, dtype=np.int64)),
+        }
+    return tables
 
 
 class _Sensors(Mapping):
