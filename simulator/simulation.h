@@ -162,7 +162,17 @@ class Simulation {
   // `element` (the controller's element), as Reset does again.
   template <typename T>
   Maker<T> FromRegistry(const std::string& kind, const std::string& name) {
-    return [this, kind, name] { return registry_.Create<T>(kind, name); };
+    // The entry is looked up once (entries stay where they are until the registry is cleared,
+    // after every plugin object is gone): Reset makes thousands of devices from their makers.
+    return [this, kind, name, entry = static_cast<const PluginRegistry::Entry*>(nullptr)]() mutable {
+      if (!entry) entry = registry_.Find(kind, name);
+      if (!entry) registry_.ThrowUnknown(kind, name);
+      std::unique_ptr<Plugin> p = entry->factory();
+      T* typed = dynamic_cast<T*>(p.get());
+      if (!typed) return registry_.Create<T>(kind, name);  // the registry's message
+      p.release();
+      return std::unique_ptr<T>(typed);
+    };
   }
   PhysicsEngine& AddEngine(Maker<PhysicsEngine> make, const std::string& id, const ConfigNode& xml = {});
   Medium& AddMedium(Maker<Medium> make, const std::string& id, const ConfigNode& xml = {});

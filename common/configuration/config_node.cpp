@@ -120,16 +120,26 @@ int ConfigNode::Line() const {
   return 0;
 }
 
-bool ConfigNode::Has(std::string_view attribute) const {
-  return element_ && element_->Attribute(std::string(attribute).c_str()) != nullptr;
+namespace {
+// An attribute's value, or null: tinyxml2's Attribute(name) without making a C string of the
+// name (the devices and controllers of thousands of robots read their elements at every load
+// and reset).
+const char* AttributeValue(const tinyxml2::XMLElement* element, std::string_view name) {
+  if (!element) return nullptr;
+  for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next())
+    if (name == a->Name()) return a->Value();
+  return nullptr;
 }
+}  // namespace
+
+bool ConfigNode::Has(std::string_view attribute) const { return AttributeValue(element_, attribute) != nullptr; }
 
 void ConfigNode::Fail(const std::string& message, std::string_view attribute) const {
   throw ConfigError(*file_, Line(), Name(), std::string(attribute), message);
 }
 
 std::string ConfigNode::GetText(std::string_view attribute) const {
-  const char* v = element_ ? element_->Attribute(std::string(attribute).c_str()) : nullptr;
+  const char* v = AttributeValue(element_, attribute);
   if (!v) Fail("missing required attribute", attribute);
   return v;
 }

@@ -15,7 +15,13 @@
 namespace swarmanoid {
 
 CCI_FootBotProximitySensor::CCI_FootBotProximitySensor() {
-  for (std::size_t i = 0; i < kNumSensors; ++i) readings_[i].angle = SensorAngle(i);
+  // The same angles for every foot-bot: computed once (a reset makes thousands of these).
+  static const auto angles = [] {
+    std::array<math::Radians, kNumSensors> a;
+    for (std::size_t i = 0; i < kNumSensors; ++i) a[i] = SensorAngle(i);
+    return a;
+  }();
+  for (std::size_t i = 0; i < kNumSensors; ++i) readings_[i].angle = angles[i];
 }
 CCI_FootBotProximitySensor::~CCI_FootBotProximitySensor() = default;
 

@@ -16,6 +16,7 @@ class ProximitySensor final : public CCI_FootBotProximitySensor, public sim::Sim
  public:
   void Attach(sim::Entity& robot, sim::Simulation& simulation, const ConfigNode& xml) override {
     std::vector<math::Radians> angles;
+    angles.reserve(readings_.size());
     for (const auto& r : readings_) angles.push_back(r.angle);
     // The rays are drawn at half the body's height.
     rays_.Attach(robot, simulation, xml, "footbot_proximity", angles, 0.1, 0.5 * robot.body.shape.Height());

@@ -7,6 +7,7 @@
 // the robot's PerceptionPart's, for viewers. The foot-bot's and the e-puck's proximity sensors
 // are this ring with their own sensor angles.
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -33,18 +34,37 @@ class ProximityRays {
     range_ = xml.GetPositive("range", default_range_m);
     noise_level_ = xml.GetInRange<double>("noise_level", 0.0, 0.0, 1.0);
     random_ = simulation.MakeStream(robot.Id() + "/" + device);
-    cos_.resize(angles.size());
-    sin_.resize(angles.size());
+    Directions(angles, cos_, sin_);
     values_.assign(angles.size(), 0.0);
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-      cos_[i] = angles[i].Cos();
-      sin_[i] = angles[i].Sin();
-    }
     candidates_.reserve(16);
     perception_ = &robot.FindOrAddPart<sim::PerceptionPart>();
     first_ray_ = perception_->rays.size();
+    perception_->rays.reserve(first_ray_ + angles.size());
     for (const math::Radians& angle : angles)
       perception_->rays.push_back({angle, robot.body.shape.radius, drawn_height_m, range_});
+  }
+
+  // Each angle's cosine and sine. Every robot of a kind has the same ring, and a load or a reset
+  // attaches thousands: the last ring's are kept (per thread) and copied when the angles are the
+  // same, bit for bit the values computed.
+  static void Directions(const std::vector<math::Radians>& angles, std::vector<double>& cos, std::vector<double>& sin) {
+    thread_local std::vector<std::uint64_t> last_angles;  // the angles' bits
+    thread_local std::vector<double> last_cos, last_sin;
+    bool same = last_angles.size() == angles.size();
+    for (std::size_t i = 0; same && i < angles.size(); ++i)
+      same = last_angles[i] == std::bit_cast<std::uint64_t>(angles[i].Value());
+    if (!same) {
+      last_angles.resize(angles.size());
+      last_cos.resize(angles.size());
+      last_sin.resize(angles.size());
+      for (std::size_t i = 0; i < angles.size(); ++i) {
+        last_angles[i] = std::bit_cast<std::uint64_t>(angles[i].Value());
+        last_cos[i] = angles[i].Cos();
+        last_sin[i] = angles[i].Sin();
+      }
+    }
+    cos = last_cos;
+    sin = last_sin;
   }
 
   // The sense phase: casts every ray (Value(i) is then sensor i's reading).
