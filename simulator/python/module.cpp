@@ -108,6 +108,15 @@ struct Link {
   std::vector<BatchController*> rows;
   std::vector<double> actions;
   std::size_t action_columns = 0;
+  // Every robot's actuators in row order, each with where its columns start in `actions`: one
+  // flat array read in the order the control phase visits the robots (no pointer chase per
+  // robot into its own lists: at 1,000 robots the misses were most of the step's cost).
+  struct BoundActuator {
+    CCI_Actuator* actuator;
+    void (*apply)(CCI_Actuator& actuator, const double* row);
+    std::size_t offset;
+  };
+  std::vector<BoundActuator> actuators;
   // Per-robot Python controllers: the class of each <python_controller> id.
   std::map<std::string, py::object> classes;
   ~Link() {
@@ -130,31 +139,20 @@ const ControllerHost& HostOf(const Link& link, const std::string& robot_id) {
 class BatchController : public CCI_Controller {
  public:
   explicit BatchController(std::shared_ptr<Link> link) : link_(std::move(link)) {}
-  void Init(const ConfigNode&) override {
-    row_ = link_->rows.size();
-    link_->rows.push_back(this);
-  }
+  void Init(const ConfigNode&) override { link_->rows.push_back(this); }
   void ControlStep() override {
     if (link_->actions.empty()) return;  // no environment: the robot stands still
-    const double* row = link_->actions.data() + row_ * link_->action_columns;
-    for (const auto& a : actuators_) a.columns.apply(*a.actuator, row + a.offset);
+    const double* actions = link_->actions.data();
+    for (std::size_t k = first_actuator_; k < end_actuator_; ++k) {
+      const Link::BoundActuator& a = link_->actuators[k];
+      a.apply(*a.actuator, actions + a.offset);
+    }
   }
-  struct BoundActuator {
-    CCI_Actuator* actuator;
-    ActionColumns columns;
-    std::size_t offset;
-  };
-  struct BoundSensor {
-    const CCI_Sensor* sensor;
-    FlatSensor flat;
-    std::size_t offset;
-  };
-  std::vector<BoundActuator> actuators_;
-  std::vector<BoundSensor> sensors_;
+  // This robot's actuators in link_->actuators (Core::Bind).
+  std::size_t first_actuator_ = 0, end_actuator_ = 0;
 
  private:
   std::shared_ptr<Link> link_;
-  std::size_t row_ = 0;
 };
 
 // A robot as a per-robot Python controller sees it: its sensors' readings, its wheels and LEDs.
@@ -644,12 +642,13 @@ class Core {
       throw py::value_error(simulation_->ExperimentFile() +
                             ": no robot runs <python_batch_controller>: the vectorised environment drives those");
     std::size_t obs_size = 0, action_size = 0;
+    // Each robot's devices, offsets in its own row until the layout is known to be one.
+    std::vector<std::vector<Observed>> sensors(link_->rows.size());
+    std::vector<std::vector<Link::BoundActuator>> actuators(link_->rows.size());
     for (std::size_t r = 0; r < link_->rows.size(); ++r) {
       BatchController& c = *link_->rows[r];
       const ControllerHost& host = HostOf(*link_, c.Id());
       std::vector<std::string> obs, act;
-      c.sensors_.clear();
-      c.actuators_.clear();
       std::size_t offset = 0;
       for (const auto& [name, sensor] : host.Sensors()) {
         FlatSensor flat = FlatFormOf(*sensor);
@@ -657,9 +656,8 @@ class Core {
           throw py::value_error("robot '" + c.Id() + "': the vectorised environment observes fixed-size sensors only; <" +
                                 name + "> has a varying number of readings (read it with robot(id).sensors)");
         for (const auto& col : flat.columns) obs.push_back(name + "/" + col);
-        const std::size_t size = flat.columns.size();
-        c.sensors_.push_back({sensor, std::move(flat), offset});
-        offset += size;
+        sensors[r].push_back({sensor, flat.write, offset});
+        offset += flat.columns.size();
       }
       offset = 0;
       for (const auto& [name, actuator] : host.Actuators()) {
@@ -668,9 +666,8 @@ class Core {
           throw py::value_error("robot '" + c.Id() + "': the vectorised environment drives differential_steering and "
                                 "leds only, not <" + name + ">");
         for (const auto& col : columns.columns) act.push_back(name + "/" + col);
-        const std::size_t size = columns.columns.size();
-        c.actuators_.push_back({actuator, std::move(columns), offset});
-        offset += size;
+        actuators[r].push_back({actuator, columns.apply, offset});
+        offset += columns.columns.size();
       }
       if (r == 0) {
         obs_columns_ = obs;
@@ -687,6 +684,22 @@ class Core {
     obs_size_ = obs_size;
     link_->action_columns = action_size;
     link_->actions.assign(link_->rows.size() * action_size, 0.0);
+    // The flat arrays, in row order, offsets into the whole swarm's buffers.
+    observed_.clear();
+    link_->actuators.clear();
+    for (std::size_t r = 0; r < link_->rows.size(); ++r) {
+      for (Observed o : sensors[r]) {
+        o.offset += r * obs_size;
+        observed_.push_back(o);
+      }
+      BatchController& c = *link_->rows[r];
+      c.first_actuator_ = link_->actuators.size();
+      for (Link::BoundActuator a : actuators[r]) {
+        a.offset += r * action_size;
+        link_->actuators.push_back(a);
+      }
+      c.end_actuator_ = link_->actuators.size();
+    }
     bound_ = true;
   }
   // After a reset the controllers are new: bound again when they were.
@@ -698,8 +711,7 @@ class Core {
     const std::size_t rows = link_->rows.size();
     py::array_t<double> out({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(obs_size_)});
     double* data = out.mutable_data();
-    for (std::size_t r = 0; r < rows; ++r)
-      for (const auto& s : link_->rows[r]->sensors_) s.flat.write(*s.sensor, data + r * obs_size_ + s.offset);
+    for (const Observed& o : observed_) o.write(*o.sensor, data + o.offset);
     return out;
   }
 
@@ -713,6 +725,14 @@ class Core {
   bool bound_ = false;
   std::vector<std::string> batch_ids_, obs_columns_, action_columns_;
   std::size_t obs_size_ = 0;
+  // Every robot's observed sensors in row order, each with where its columns start in the
+  // observations (as Link::actuators for the actions).
+  struct Observed {
+    const CCI_Sensor* sensor;
+    void (*write)(const CCI_Sensor& sensor, double* out);
+    std::size_t offset;
+  };
+  std::vector<Observed> observed_;
   FsmPopulations fsm_;
   Recorder recorder_;
 };
