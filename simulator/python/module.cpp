@@ -303,7 +303,10 @@ class Core {
     const std::uint64_t s = seed.value_or(simulation_->Seed());
     {
       py::gil_scoped_release release;
+      // The devices go with the run: nothing may point at them, even when the reset fails.
       link_->rows.clear();
+      link_->actuators.clear();
+      observed_.clear();
       simulation_->Reset(s);
       fsm_.Reset(*simulation_);
       if (recorder_.On()) recorder_.Start(recorder_.Options(), *simulation_, fsm_);
