@@ -20,8 +20,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -33,6 +35,7 @@
 #include "common/control_interface/ci_range_and_bearing_sensor.h"
 #include "simulator/entity.h"
 #include "simulator/python/devices.h"
+#include "simulator/python/recording.h"
 #include "simulator/simulation.h"
 
 namespace py = pybind11;
@@ -105,6 +108,15 @@ struct Link {
   std::vector<BatchController*> rows;
   std::vector<double> actions;
   std::size_t action_columns = 0;
+  // Every robot's actuators in row order, each with where its columns start in `actions`: one
+  // flat array read in the order the control phase visits the robots (no pointer chase per
+  // robot into its own lists: at 1,000 robots the misses were most of the step's cost).
+  struct BoundActuator {
+    CCI_Actuator* actuator;
+    void (*apply)(CCI_Actuator& actuator, const double* row);
+    std::size_t offset;
+  };
+  std::vector<BoundActuator> actuators;
   // Per-robot Python controllers: the class of each <python_controller> id.
   std::map<std::string, py::object> classes;
   ~Link() {
@@ -127,31 +139,20 @@ const ControllerHost& HostOf(const Link& link, const std::string& robot_id) {
 class BatchController : public CCI_Controller {
  public:
   explicit BatchController(std::shared_ptr<Link> link) : link_(std::move(link)) {}
-  void Init(const ConfigNode&) override {
-    row_ = link_->rows.size();
-    link_->rows.push_back(this);
-  }
+  void Init(const ConfigNode&) override { link_->rows.push_back(this); }
   void ControlStep() override {
     if (link_->actions.empty()) return;  // no environment: the robot stands still
-    const double* row = link_->actions.data() + row_ * link_->action_columns;
-    for (const auto& a : actuators_) a.columns.apply(*a.actuator, row + a.offset);
+    const double* actions = link_->actions.data();
+    for (std::size_t k = first_actuator_; k < end_actuator_; ++k) {
+      const Link::BoundActuator& a = link_->actuators[k];
+      a.apply(*a.actuator, actions + a.offset);
+    }
   }
-  struct BoundActuator {
-    CCI_Actuator* actuator;
-    ActionColumns columns;
-    std::size_t offset;
-  };
-  struct BoundSensor {
-    const CCI_Sensor* sensor;
-    FlatSensor flat;
-    std::size_t offset;
-  };
-  std::vector<BoundActuator> actuators_;
-  std::vector<BoundSensor> sensors_;
+  // This robot's actuators in link_->actuators (Core::Bind).
+  std::size_t first_actuator_ = 0, end_actuator_ = 0;
 
  private:
   std::shared_ptr<Link> link_;
-  std::size_t row_ = 0;
 };
 
 // A robot as a per-robot Python controller sees it: its sensors' readings, its wheels and LEDs.
@@ -259,6 +260,7 @@ class Core {
     RegisterControllers();
     simulation_->Load(doc, options);
     Cache();
+    fsm_.Reset(*simulation_);
   }
 
   ~Core() {
@@ -301,8 +303,13 @@ class Core {
     const std::uint64_t s = seed.value_or(simulation_->Seed());
     {
       py::gil_scoped_release release;
+      // The devices go with the run: nothing may point at them, even when the reset fails.
       link_->rows.clear();
+      link_->actuators.clear();
+      observed_.clear();
       simulation_->Reset(s);
+      fsm_.Reset(*simulation_);
+      if (recorder_.On()) recorder_.Start(recorder_.Options(), *simulation_, fsm_);
     }
     Rebind();
     tick_ = 0;
@@ -416,6 +423,75 @@ class Core {
     return d;
   }
 
+  // --- Records (recording.h) ---
+  // Robots per (machine, state) now.
+  std::vector<std::tuple<std::string, std::string, std::int64_t>> FsmPopulationsNow() {
+    auto lock = Lock();
+    std::vector<std::tuple<std::string, std::string, std::int64_t>> out;
+    for (const auto& c : fsm_.Counts()) out.emplace_back(fsm_.Machines()[c.machine], fsm_.States()[c.state], c.robots);
+    return out;
+  }
+  // Starts recording (again) from this tick; period 0 stops.
+  void Record(std::uint64_t period, bool poses, bool leds, bool results, bool fsm) {
+    auto lock = Lock();
+    if (period == 0) {
+      recorder_.Stop();
+      return;
+    }
+    py::gil_scoped_release release;
+    recorder_.Start({.period = period, .poses = poses, .leds = leds, .results = results, .fsm = fsm}, *simulation_,
+                    fsm_);
+  }
+  bool Recording() {
+    auto lock = Lock();
+    return recorder_.On();
+  }
+  // The record as numpy arrays (copies): see Simulation.history.
+  py::dict History() {
+    auto lock = Lock();
+    const Recorder& r = recorder_;
+    const auto rows = static_cast<py::ssize_t>(r.ticks.size());
+    const auto entities = static_cast<py::ssize_t>(ids_.size());
+    py::dict d;
+    d["tick"] = py::array_t<std::uint64_t>(rows, r.ticks.data());
+    d["period"] = r.Options().period;
+    if (r.Options().poses) d["poses"] = py::array_t<double>({rows, entities, py::ssize_t{4}}, r.poses.data());
+    if (r.Options().leds) {
+      const auto per = static_cast<py::ssize_t>(r.leds_per_entity);
+      d["leds"] = py::array_t<std::uint8_t>({rows, entities, per, py::ssize_t{3}}, r.leds.data());
+      d["led_count"] = py::array_t<std::uint32_t>(entities, r.led_counts.data());
+    }
+    if (r.Options().results) {
+      py::dict results;
+      for (std::size_t k = 0; k < r.result_names.size(); ++k)
+        results[py::str(r.result_names[k])] = py::array_t<double>(rows, r.results[k].data());
+      d["results"] = results;
+    }
+    if (r.Options().fsm) {
+      py::dict fsm;
+      for (std::size_t k = 0; k < r.fsm_columns.size(); ++k) {
+        const py::str machine(r.fsm_columns[k].first);
+        if (!fsm.contains(machine)) fsm[machine] = py::dict();
+        py::dict states = fsm[machine];
+        states[py::str(r.fsm_columns[k].second)] = py::array_t<std::int64_t>(rows, r.fsm_counts[k].data());
+      }
+      d["fsm"] = fsm;
+    }
+    const auto& robots = simulation_->GetSpace().Robots();
+    std::vector<std::string> robot_ids;
+    robot_ids.reserve(r.change_robots.size());
+    for (std::size_t k : r.change_robots) robot_ids.push_back(robots[k]->Id());
+    py::dict changes;
+    changes["tick"] = py::array_t<std::uint64_t>(static_cast<py::ssize_t>(r.change_ticks.size()), r.change_ticks.data());
+    changes["id"] = robot_ids;
+    changes["machine"] = r.change_machines;
+    changes["from"] = r.change_from;
+    changes["to"] = r.change_to;
+    changes["label"] = r.change_labels;
+    d["state_changes"] = changes;
+    return d;
+  }
+
   // --- The vectorised environment ---
   // Binds every <python_batch_controller> robot's devices to observation and action columns;
   // returns (robot ids, observation columns, action columns), each column "device/name".
@@ -451,6 +527,7 @@ class Core {
       stepping_ = true;
       try {
         simulation_->Step();
+        AfterTick();
         tick_ = simulation_->Tick();
         finished = simulation_->IsFinished();
         if (!finished) simulation_->Sense();
@@ -476,6 +553,12 @@ class Core {
       lock.lock();
     }
     return lock;
+  }
+
+  // After each tick: the FSM states followed, the record kept.
+  void AfterTick() {
+    fsm_.Note(simulation_->StateChanges());
+    recorder_.AfterTick(*simulation_, fsm_);
   }
 
   void RequireRunning() const {
@@ -504,6 +587,7 @@ class Core {
       try {
         while (done < n && !simulation_->IsFinished() && !interrupt_) {
           simulation_->Step();
+          AfterTick();
           ++done;
           tick_ = simulation_->Tick();
           // Ctrl-C: Python's handler runs only when asked, with the GIL.
@@ -561,12 +645,13 @@ class Core {
       throw py::value_error(simulation_->ExperimentFile() +
                             ": no robot runs <python_batch_controller>: the vectorised environment drives those");
     std::size_t obs_size = 0, action_size = 0;
+    // Each robot's devices, offsets in its own row until the layout is known to be one.
+    std::vector<std::vector<Observed>> sensors(link_->rows.size());
+    std::vector<std::vector<Link::BoundActuator>> actuators(link_->rows.size());
     for (std::size_t r = 0; r < link_->rows.size(); ++r) {
       BatchController& c = *link_->rows[r];
       const ControllerHost& host = HostOf(*link_, c.Id());
       std::vector<std::string> obs, act;
-      c.sensors_.clear();
-      c.actuators_.clear();
       std::size_t offset = 0;
       for (const auto& [name, sensor] : host.Sensors()) {
         FlatSensor flat = FlatFormOf(*sensor);
@@ -574,9 +659,8 @@ class Core {
           throw py::value_error("robot '" + c.Id() + "': the vectorised environment observes fixed-size sensors only; <" +
                                 name + "> has a varying number of readings (read it with robot(id).sensors)");
         for (const auto& col : flat.columns) obs.push_back(name + "/" + col);
-        const std::size_t size = flat.columns.size();
-        c.sensors_.push_back({sensor, std::move(flat), offset});
-        offset += size;
+        sensors[r].push_back({sensor, flat.write, offset});
+        offset += flat.columns.size();
       }
       offset = 0;
       for (const auto& [name, actuator] : host.Actuators()) {
@@ -585,9 +669,8 @@ class Core {
           throw py::value_error("robot '" + c.Id() + "': the vectorised environment drives differential_steering and "
                                 "leds only, not <" + name + ">");
         for (const auto& col : columns.columns) act.push_back(name + "/" + col);
-        const std::size_t size = columns.columns.size();
-        c.actuators_.push_back({actuator, std::move(columns), offset});
-        offset += size;
+        actuators[r].push_back({actuator, columns.apply, offset});
+        offset += columns.columns.size();
       }
       if (r == 0) {
         obs_columns_ = obs;
@@ -604,6 +687,22 @@ class Core {
     obs_size_ = obs_size;
     link_->action_columns = action_size;
     link_->actions.assign(link_->rows.size() * action_size, 0.0);
+    // The flat arrays, in row order, offsets into the whole swarm's buffers.
+    observed_.clear();
+    link_->actuators.clear();
+    for (std::size_t r = 0; r < link_->rows.size(); ++r) {
+      for (Observed o : sensors[r]) {
+        o.offset += r * obs_size;
+        observed_.push_back(o);
+      }
+      BatchController& c = *link_->rows[r];
+      c.first_actuator_ = link_->actuators.size();
+      for (Link::BoundActuator a : actuators[r]) {
+        a.offset += r * action_size;
+        link_->actuators.push_back(a);
+      }
+      c.end_actuator_ = link_->actuators.size();
+    }
     bound_ = true;
   }
   // After a reset the controllers are new: bound again when they were.
@@ -615,8 +714,7 @@ class Core {
     const std::size_t rows = link_->rows.size();
     py::array_t<double> out({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(obs_size_)});
     double* data = out.mutable_data();
-    for (std::size_t r = 0; r < rows; ++r)
-      for (const auto& s : link_->rows[r]->sensors_) s.flat.write(*s.sensor, data + r * obs_size_ + s.offset);
+    for (const Observed& o : observed_) o.write(*o.sensor, data + o.offset);
     return out;
   }
 
@@ -630,6 +728,16 @@ class Core {
   bool bound_ = false;
   std::vector<std::string> batch_ids_, obs_columns_, action_columns_;
   std::size_t obs_size_ = 0;
+  // Every robot's observed sensors in row order, each with where its columns start in the
+  // observations (as Link::actuators for the actions).
+  struct Observed {
+    const CCI_Sensor* sensor;
+    void (*write)(const CCI_Sensor& sensor, double* out);
+    std::size_t offset;
+  };
+  std::vector<Observed> observed_;
+  FsmPopulations fsm_;
+  Recorder recorder_;
 };
 
 // --- Exceptions -------------------------------------------------------------------------------
@@ -764,6 +872,11 @@ PYBIND11_MODULE(_swarmanoid, m) {
       .def("results", &Core::Results)
       .def("profile", &Core::Profile)
       .def("info", &Core::Info)
+      .def("fsm_populations", &Core::FsmPopulationsNow)
+      .def("record", &Core::Record, py::arg("period"), py::arg("poses"), py::arg("leds"), py::arg("results"),
+           py::arg("fsm"))
+      .def_property_readonly("recording", &Core::Recording)
+      .def("history", &Core::History)
       .def("batch_bind", &Core::BatchBind)
       .def("batch_observe", &Core::BatchObserve)
       .def("batch_step", &Core::BatchStep);
