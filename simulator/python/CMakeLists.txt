@@ -19,10 +19,12 @@ set(SWARMANOID_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set(SWARMANOID_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
 set(SWARMANOID_PYTHON_MODULE_DIR ${SWARMANOID_PYTHON_DIR} CACHE INTERNAL "where the package is built")
 
-pybind11_add_module(_swarmanoid MODULE module.cpp devices.cpp recording.cpp)
+# NO_EXTRAS: no link-time optimisation (it made the module's link take a minute of the gate;
+# the module's hot loops are in the simulator's libraries), hidden symbols set here instead.
+pybind11_add_module(_swarmanoid MODULE NO_EXTRAS module.cpp devices.cpp recording.cpp)
 target_link_libraries(_swarmanoid PRIVATE swarmanoid_simulator)
 target_include_directories(_swarmanoid PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(_swarmanoid PROPERTIES
+set_target_properties(_swarmanoid PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${SWARMANOID_PYTHON_DIR}/swarmanoid
   INSTALL_RPATH "$ORIGIN/../../..")
 
