@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "common/logging/log.h"
+#include "common/logging/log_step_prefix.h"
 #include "common/utility/errors.h"
 
 namespace swarmanoid {
@@ -67,13 +68,12 @@ void ControllerHost::Init(const ConfigNode& element, std::uint64_t tick) {
 }
 
 void ControllerHost::Step(std::uint64_t tick) {
-  // The log names the robot during its step too (the browser viewer shows each robot's lines).
-  const std::string prefix = Log::ThreadPrefix();
+  // The log names the robot during its step too (the browser viewer shows each robot's lines),
+  // by pointer: copying strings here cost about a tenth of a foot-bot's robot-step.
   struct RestorePrefix {
-    const std::string& prefix;
-    ~RestorePrefix() { Log::SetThreadPrefix(prefix); }
-  } restore{prefix};
-  Log::SetThreadPrefix(robot_id_);
+    const std::string* previous;
+    ~RestorePrefix() { log_detail::SwapStepPrefix(previous); }
+  } restore{log_detail::SwapStepPrefix(&robot_id_)};
   try {
     controller_->SetTick(tick);
     controller_->ControlStep();

@@ -1,5 +1,7 @@
 #include "common/logging/log.h"
 
+#include "common/logging/log_step_prefix.h"
+
 #include <atomic>
 #include <iostream>
 
@@ -10,6 +12,9 @@ std::atomic<LogLevel> g_level{LogLevel::kInfo};
 std::mutex g_mutex;
 Log::Sink g_sink;
 thread_local std::string t_prefix;
+thread_local const std::string* t_step_prefix = nullptr;  // log_step_prefix.h
+
+const std::string& Prefix() { return t_step_prefix ? *t_step_prefix : t_prefix; }
 
 const char* LevelName(LogLevel level) {
   switch (level) {
@@ -33,13 +38,19 @@ void Log::SetSink(Sink sink) {
 }
 
 void Log::SetThreadPrefix(std::string prefix) { t_prefix = std::move(prefix); }
-const std::string& Log::ThreadPrefix() { return t_prefix; }
+const std::string& Log::ThreadPrefix() { return Prefix(); }
+
+const std::string* log_detail::SwapStepPrefix(const std::string* prefix) {
+  const std::string* previous = t_step_prefix;
+  t_step_prefix = prefix;
+  return previous;
+}
 
 void Log::Write(LogLevel level, const std::string& message) {
   if (level < g_level) return;
   std::string line = LevelName(level);
   line += ": ";
-  if (!t_prefix.empty()) line += "[" + t_prefix + "] ";
+  if (const std::string& prefix = Prefix(); !prefix.empty()) line += "[" + prefix + "] ";
   line += message;
   std::lock_guard lock(g_mutex);
   if (g_sink)
