@@ -45,15 +45,11 @@ const std::map<std::string, std::string> kMissingRobots = {
 
 // ARGoS3 devices swarmanoid lacks, with what to use instead.
 const std::map<std::string, std::string> kMissingDevices = {
-    {"eyebot_light", "the eye-bot has no light sensor here: use positioning (and the light's position) or "
-                     "eyebot_pan_tilt_camera (the light's LED)"},
     {"eyebot_proximity", "the eye-bot has no proximity sensor here: use eyebot_distance_scanner"},
     {"colored_blob_perspective_camera",
      "ARGoS3's perspective camera looks ahead of the robot; swarmanoid's colored_blob_perspective_camera is the "
      "foot-bot's ceiling camera and has no counterpart: use colored_blob_omnidirectional_camera"},
     {"footbot_encoder", "use differential_steering (the wheels' speeds and distances)"},
-    {"proximity", "ARGoS3's generic proximity sensor (its e-puck's) is not mapped: use the robot's own, "
-                  "epuck_proximity or footbot_proximity"},
     {"quadrotor_speed", "use quadrotor_position (position targets) or the eye-bot's eyebot_flight"},
     {"simple_radios", "use range_and_bearing"},
     {"tags", "use leds (and a camera)"},
@@ -340,9 +336,9 @@ class Translator {
         if (arena_diagonal_ > 0) range = std::min(range, arena_diagonal_);
         camera->SetAttribute("range", range);
       }
-      if (XMLElement* light = Device(c, "sensors", "footbot_light"); light && !light->Attribute("range") && arena_diagonal_ > 0) {
-        light->SetAttribute("range", arena_diagonal_);
-      }
+      for (const char* ring : {"footbot_light", "eyebot_light"})
+        if (XMLElement* light = Device(c, "sensors", ring); light && !light->Attribute("range") && arena_diagonal_ > 0)
+          light->SetAttribute("range", arena_diagonal_);
     }
   }
 

@@ -276,7 +276,7 @@ class ExperimentLoader {
 
   Entity& Add(const ConfigNode& node, std::unique_ptr<Entity> entity) {
     try {
-      return sim_.AddEntity(std::move(entity));
+      return sim_.AddEntity(std::move(entity), may_overlap_);
     } catch (const ConfigError&) {
       throw;
     } catch (const InputError& e) {
@@ -689,8 +689,12 @@ class ExperimentLoader {
   void WireRobots() {
     const auto& robots = sim_.GetSpace().Robots();
     const std::map<std::string, std::string> hil = HilEndpoints();
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      Entity& robot = *robots[i];
+    for (std::size_t i = 0; i < robots.size(); ++i) WireRobot(*robots[i], hil);
+  }
+
+  // Its devices and its controller (or the bridge to its hardware-in-the-loop controller).
+  void WireRobot(Entity& robot, const std::map<std::string, std::string>& hil) {
+    {
       const ConfigNode& robot_node = robot_nodes_.at(&robot);
       const ControllerConfig& config = controllers_.at(robot.controllable->config_id);
       for (const char* section : {"sensors", "actuators"}) {
@@ -748,12 +752,39 @@ class ExperimentLoader {
           if (node != hil_nodes_.end()) node->second.Fail(message, "hil");
           throw InputError(message);
         }
-        continue;
+        return;
       }
       sim_.HostController(robot, sim_.FromRegistry<CCI_Controller>("controller", config.node.Name()), label,
                           config.node);
     }
   }
+
+  // An entity added by the loop functions' Init (Simulation::AddEntityElement).
+ public:
+  Entity& AddLate(const ConfigNode& element, bool may_overlap) {
+    may_overlap_ = may_overlap;
+    // The controllers as loading checked them (their libraries are loaded).
+    if (auto controllers = doc_.Root().Child("controllers"))
+      for (const ConfigNode& c : controllers->Children())
+        if (const auto* entry = sim_.Registry().Find("controller", c.Name()))
+          controllers_[c.GetText("id")] = ControllerConfig{c, &entry->info};
+    floor_z_ = sim_.GetSpace().FloorZ();
+    Entity& e = Add(element, BuildEntity(element, element.GetText("id"), std::nullopt));
+    if (hil_nodes_.count(e.Id()))
+      hil_nodes_.at(e.Id()).Fail("a robot added by the loop functions cannot run over HIL; declare it in <arena>",
+                                 "hil");
+    if (e.body.movable) {
+      PhysicsEngine* engine = nullptr;
+      for (const auto& candidate : sim_.Engines())
+        if (!engine && candidate->CanOwn(e)) engine = candidate.get();
+      if (!engine) element.Fail("no physics engine of the experiment can move '" + e.Id() + "' (" + e.Type() + ")");
+      sim_.AssignEngine(e, *engine);
+    }
+    if (e.IsRobot()) WireRobot(e, {});
+    return e;
+  }
+
+ private:
 
   // Robot id -> endpoint of every HIL robot: the XML's hil= attributes, then the command line's
   // --hil (which wins). A --hil naming no robot is an error. An experiment file may only listen
@@ -863,6 +894,7 @@ class ExperimentLoader {
   double floor_z_ = 0;
   std::map<std::string, ControllerConfig> controllers_;
   std::map<std::string, bool> pending_ids_;
+  bool may_overlap_ = false;  // AddLate's
   std::map<const Entity*, ConfigNode> robot_nodes_;
   std::map<std::string, ConfigNode> hil_nodes_;  // robot id -> its <controller hil=...>
   std::vector<PhysicsEngine*> engines_;  // as added, with their elements
@@ -871,6 +903,12 @@ class ExperimentLoader {
 };
 
 }  // namespace
+
+Entity& Simulation::AddEntityElement(const ConfigNode& element, bool may_overlap) {
+  if (!document_) throw LogicError("Simulation::AddEntityElement before Load");
+  Require(Stage::kOutputs, "AddEntityElement");
+  return ExperimentLoader(*this, *document_, RunOptions{}).AddLate(element, may_overlap);
+}
 
 void Simulation::Load(const ConfigDocument& document, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();

@@ -75,7 +75,6 @@ struct Simulation::Recipes {
   // Start found them: Reset puts them back once the devices have attached again (which may
   // have written into them), so that they are as after a fresh load.
   std::vector<std::vector<std::unique_ptr<EntityPart>>> late_parts;  // by entity index
-  bool late_parts_taken = false;
 
   Robot& RobotOf(const Entity& e) {
     if (robots.size() <= e.Index()) robots.resize(e.Index() + 1);
@@ -123,8 +122,10 @@ std::unique_ptr<Entity> Simulation::MakeEntity(const std::string& type, const st
   return e;
 }
 
-Entity& Simulation::AddEntity(std::unique_ptr<Entity> entity) {
-  Require(Stage::kWorld, "AddEntity");
+Entity& Simulation::AddEntity(std::unique_ptr<Entity> entity, bool may_overlap) {
+  // Until Start: after the world closed (a loop functions' Init adding robots), the entity is
+  // indexed at once and the media learn of it; AssignEngine and the robot's devices follow.
+  Require(Stage::kOutputs, "AddEntity");
   Entity& e = *entity;
   if (space_.Find(e.Id())) throw InputError("duplicate id '" + e.Id() + "'");
   // Inside the arena: movable bodies wholly, static ones (walls reach the border) by their centre.
@@ -138,11 +139,13 @@ Entity& Simulation::AddEntity(std::unique_ptr<Entity> entity) {
                      std::to_string(lo.x()) + ", " + std::to_string(hi.x()) + "], y in [" + std::to_string(lo.y()) +
                      ", " + std::to_string(hi.y()) + "])");
   std::string with;
-  if (e.body.movable &&
+  if (e.body.movable && !may_overlap &&
       space_.ShapeOverlaps(e.body.shape, p, e.body.yaw, UINT32_MAX, &with, e.body.position.z()))
     throw InputError("'" + e.Id() + "' at " + FormatPosition(e.body.position) + " overlaps '" + with +
                      "': move it or the other body");
   Entity& added = space_.Add(std::move(entity));
+  if (stage_ != Stage::kWorld)
+    for (auto& medium : media_) medium->EntityAdded(added);
   // As added: what Reset puts back.
   Recipes::Snapshot snapshot;
   snapshot.body = added.body;
@@ -198,7 +201,7 @@ PhysicsEngine& Simulation::AddEngineObject(std::unique_ptr<PhysicsEngine> engine
 }
 
 void Simulation::AssignEngine(Entity& entity, PhysicsEngine& engine) {
-  Require(Stage::kWorld, "AssignEngine");
+  Require(Stage::kOutputs, "AssignEngine");
   if (!entity.body.movable) throw LogicError("Simulation::AssignEngine: '" + entity.Id() + "' is static");
   if (entity.engine) throw LogicError("Simulation::AssignEngine: '" + entity.Id() + "' has an engine already");
   if (!engine.CanOwn(entity))
@@ -239,7 +242,8 @@ void Simulation::CloseWorld() {
       throw InputError("'" + e->Id() + "' (" + e->Type() + ") is movable but belongs to no physics engine");
   if (!indexed_) space_.BuildIndex();
   indexed_ = true;
-  for (auto& engine : engines_) engine->Setup();
+  // The engines are set up at Start, once every entity is in (the loop functions may add some).
+  closed_entities_ = space_.Entities().size();
   stage_ = Stage::kRobots;
 }
 
@@ -252,7 +256,7 @@ SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, s
 
 SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, Maker<SimulatedSensor> make,
                                        const ConfigNode& xml) {
-  Require(Stage::kRobots, "AddSensor");
+  Require(Stage::kOutputs, "AddSensor");
   SimulatedSensor& added = AddSensorObject(robot, name, make(), xml);
   recipes_->RobotOf(robot).devices.push_back({name, std::move(make), nullptr, false, xml});
   return added;
@@ -260,7 +264,7 @@ SimulatedSensor& Simulation::AddSensor(Entity& robot, const std::string& name, M
 
 SimulatedSensor& Simulation::AddSensorObject(Entity& robot, const std::string& name,
                                              std::unique_ptr<SimulatedSensor> sensor, const ConfigNode& xml) {
-  Require(Stage::kRobots, "AddSensor");
+  Require(Stage::kOutputs, "AddSensor");
   CloseWorld();
   if (!robot.controllable) throw LogicError("Simulation::AddSensor: '" + robot.Id() + "' is not a robot");
   if (robot.controllable->host) throw LogicError("Simulation::AddSensor after HostController ('" + robot.Id() + "')");
@@ -280,7 +284,7 @@ SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& nam
 
 SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& name, Maker<SimulatedActuator> make,
                                            const ConfigNode& xml) {
-  Require(Stage::kRobots, "AddActuator");
+  Require(Stage::kOutputs, "AddActuator");
   SimulatedActuator& added = AddActuatorObject(robot, name, make(), xml);
   recipes_->RobotOf(robot).devices.push_back({name, nullptr, std::move(make), false, xml});
   return added;
@@ -288,7 +292,7 @@ SimulatedActuator& Simulation::AddActuator(Entity& robot, const std::string& nam
 
 SimulatedActuator& Simulation::AddActuatorObject(Entity& robot, const std::string& name,
                                                  std::unique_ptr<SimulatedActuator> actuator, const ConfigNode& xml) {
-  Require(Stage::kRobots, "AddActuator");
+  Require(Stage::kOutputs, "AddActuator");
   CloseWorld();
   if (!robot.controllable) throw LogicError("Simulation::AddActuator: '" + robot.Id() + "' is not a robot");
   if (robot.controllable->host) throw LogicError("Simulation::AddActuator after HostController ('" + robot.Id() + "')");
@@ -310,7 +314,7 @@ ControllerHost& Simulation::HostController(Entity& robot, std::unique_ptr<CCI_Co
 
 ControllerHost& Simulation::HostController(Entity& robot, Maker<CCI_Controller> make, const std::string& label,
                                            const ConfigNode& element) {
-  Require(Stage::kRobots, "HostController");
+  Require(Stage::kOutputs, "HostController");
   ControllerHost& host = HostControllerObject(robot, make(), label);
   Recipes::Robot& r = recipes_->RobotOf(robot);
   r.hosted = true;
@@ -323,7 +327,7 @@ ControllerHost& Simulation::HostController(Entity& robot, Maker<CCI_Controller> 
 
 ControllerHost& Simulation::HostControllerObject(Entity& robot, std::unique_ptr<CCI_Controller> controller,
                                                  const std::string& label) {
-  Require(Stage::kRobots, "HostController");
+  Require(Stage::kOutputs, "HostController");
   CloseWorld();
   ControllablePart* part = robot.controllable.get();
   if (!part) throw LogicError("Simulation::HostController: '" + robot.Id() + "' is not a robot");
@@ -434,14 +438,20 @@ std::string Simulation::CannotPlaceMessage(const std::string& id, std::uint64_t 
 void Simulation::Start() {
   Require(Stage::kOutputs, "Start");
   CloseWorld();
-  if (!recipes_->late_parts_taken) {
-    recipes_->late_parts_taken = true;
-    recipes_->late_parts.resize(space_.Entities().size());
-    for (const auto& e : space_.Entities()) {
-      const std::size_t first = recipes_->entities[e->Index()].parts.size();
-      for (std::size_t k = first; k < e->Parts().size(); ++k)
-        recipes_->late_parts[e->Index()].push_back(e->Parts()[k]->Clone());
-    }
+  // Entities added after the world closed (by the loop functions) need an engine too.
+  for (std::size_t i = closed_entities_; i < space_.Entities().size(); ++i) {
+    const Entity& e = *space_.Entities()[i];
+    if (e.body.movable && !e.engine)
+      throw InputError("'" + e.Id() + "' (" + e.Type() + ") is movable but belongs to no physics engine");
+  }
+  for (auto& engine : engines_) engine->Setup();
+  // The parts the devices added (FindOrAddPart), of every entity not seen by an earlier Start.
+  for (std::size_t i = recipes_->late_parts.size(); i < space_.Entities().size(); ++i) {
+    const Entity& e = *space_.Entities()[i];
+    std::vector<std::unique_ptr<EntityPart>> late;
+    for (std::size_t k = recipes_->entities[i].parts.size(); k < e.Parts().size(); ++k)
+      late.push_back(e.Parts()[k]->Clone());
+    recipes_->late_parts.push_back(std::move(late));
   }
   for (const auto& robot : space_.Robots())
     if (!robot->controllable->host) throw InputError("robot '" + robot->Id() + "' has no controller");
@@ -947,6 +957,7 @@ std::string Simulation::WhyNoReset() const {
       if (!parts[k])
         return "entity '" + e->Id() + "' has a part (" + typeid(*e->Parts()[k]).name() +
                ") that cannot be restored: derive it from sim::ValuePart";
+    if (e->Index() >= recipes_->late_parts.size()) continue;
     const auto& late = recipes_->late_parts[e->Index()];
     for (std::size_t k = 0; k < late.size(); ++k)
       if (!late[k])
@@ -1029,7 +1040,9 @@ void Simulation::Reset(std::uint64_t seed) {
   reset_failed_ = true;  // until the end
   stage_ = Stage::kWorld;
 
-  // The entities as they were added, then the drawn ones drawn again.
+  // The entities the loop functions added go (their Init adds them again); the others as they
+  // were added, then the drawn ones drawn again.
+  DropEntitiesFrom(closed_entities_);
   for (const auto& e : space_.Entities()) {
     const Recipes::Snapshot& saved = recipes_->entities[e->Index()];
     e->body = saved.body;
@@ -1070,6 +1083,7 @@ void Simulation::Reset(std::uint64_t seed) {
   for (const auto& v : recipes_->visualizations) AddVisualizationObject(v.make(), v.xml);
   // The parts the devices added, as after a fresh load (their Attach ran again on them).
   for (const auto& e : space_.Entities()) {
+    if (e->Index() >= recipes_->late_parts.size()) continue;  // added again by the loop functions
     const std::size_t first = recipes_->entities[e->Index()].parts.size();
     const auto& late = recipes_->late_parts[e->Index()];
     for (std::size_t k = 0; k < late.size() && first + k < e->Parts().size(); ++k)
@@ -1078,6 +1092,20 @@ void Simulation::Reset(std::uint64_t seed) {
   if (outputs_open && document_) outputs_->Open(*document_, loader_.Loaded());
   reset_failed_ = false;
   Start();
+}
+
+void Simulation::DropEntitiesFrom(std::size_t first) {
+  if (space_.Entities().size() <= first) return;
+  Recipes& r = *recipes_;
+  if (r.entities.size() > first) r.entities.resize(first);
+  if (r.robots.size() > first) r.robots.resize(first);
+  if (r.distributed.size() > first) r.distributed.resize(first);
+  if (r.late_parts.size() > first) r.late_parts.resize(first);
+  for (auto& engine : r.engines)
+    engine.owned.erase(std::remove_if(engine.owned.begin(), engine.owned.end(),
+                                      [first](const Entity* e) { return e->Index() >= first; }),
+                       engine.owned.end());
+  space_.Truncate(first);
 }
 
 // Defined here, where CrossEngine is complete.

@@ -109,10 +109,14 @@ class Simulation {
   //   2. AddEntity for every entity, AddEngine and AssignEngine for every movable one, then
   //      AddMedium (a medium may look at the entities when it is added);
   //   3. for each robot: AddSensor, AddActuator, then HostController and the host's Init; the
-  //      first of these closes the world (the space is indexed, the engines set up): no entity
-  //      is added after it;
+  //      first of these closes the world (the space is indexed);
   //   4. SetLoopFunctions, AddVisualization;
-  //   5. Start: the media as the robots start, and every visualization's tick 0. Step follows.
+  //   5. Start: the engines set up, the media as the robots start, and every visualization's
+  //      tick 0. Step follows.
+  // Entities may still be added after the world closed and until Start (the loop functions'
+  // Init adds robots: AddEntity, AssignEngine, then the robot's devices and HostController, or
+  // AddEntityElement for all of it); they are indexed at once. Reset removes them (and makes
+  // the loop functions again, whose Init adds them again).
   // A call out of order is a LogicError. Errors of input (a duplicate id, an overlap, a plugin
   // whose Init fails) are InputErrors; with a valid `xml` element, ConfigErrors naming it.
   //
@@ -131,7 +135,16 @@ class Simulation {
   std::unique_ptr<Entity> MakeEntity(const std::string& type, const std::string& id, const ConfigNode& xml = {});
   // Adds it to the space. InputError when the id is taken, a movable body is not wholly inside
   // the arena (a static one: its centre) or overlaps a body, or when it is a second floor.
-  Entity& AddEntity(std::unique_ptr<Entity> entity);
+  // `may_overlap`: placed even where it overlaps a body (ARGoS3's AddEntity does not check;
+  // the loop functions move it next).
+  Entity& AddEntity(std::unique_ptr<Entity> entity, bool may_overlap = false);
+  // An entity built from an element as an arena's child is (<foot-bot id="fb7"><body
+  // position="1,0,0"/><controller config="fdc"/></foot-bot>), added until Start (the loop
+  // functions' Init): a movable one gets the first engine that can move it (the file's
+  // <entities> selectors aside), a robot its devices and controller from the loaded document's
+  // <controllers>, initialised. ConfigError naming the element for any fault; `element` must
+  // outlive the simulation. After Load only (experiment_loader.cpp).
+  Entity& AddEntityElement(const ConfigNode& element, bool may_overlap = false);
   // An engine (created by the caller, e.g. Registry().Create<PhysicsEngine>), given its id and
   // initialised from `xml`. InputError when the id is taken.
   PhysicsEngine& AddEngine(std::unique_ptr<PhysicsEngine> engine, const std::string& id, const ConfigNode& xml = {});
@@ -297,6 +310,10 @@ class Simulation {
   // Reset's parts: what cannot be made again (message), the entities placed again.
   std::string WhyNoReset() const;
   void PlaceAgain();
+  // Removes the entities of index `first` and above, with their recipes (Reset: the ones the
+  // loop functions added).
+  void DropEntitiesFrom(std::size_t first);
+  std::size_t closed_entities_ = 0;  // entities when the world closed; later ones were added by the loop functions
   // The simulation's own copy of the loaded document (Load): the elements plugins are made from.
   std::unique_ptr<ConfigDocument> document_;
   bool indexed_ = false;  // the space's index is built (once)

@@ -98,7 +98,7 @@ BodyRecord Space::MakeRecord(const Shape& shape, const math::Vector2& center, ma
 }
 
 Entity& Space::Add(std::unique_ptr<Entity> entity) {
-  if (indexed_) throw LogicError("Space::Add after BuildIndex");
+  if (placing_) throw LogicError("Space::Add while placing");
   Entity& e = *entity;
   if (auto* floor = e.FindPart<FloorPart>()) {
     if (floor_) throw InputError("'" + e.Id() + "' is a second floor: an arena has one floor");
@@ -117,8 +117,40 @@ Entity& Space::Add(std::unique_ptr<Entity> entity) {
   bodies_.push_back(r);
   body_of_entity_.push_back(body);
   entities_.push_back(std::move(entity));
-  if (e.body.solid) AddToPlacement(body);
+  if (indexed_) BuildIndex();  // every body again, in its pass (the grids' sizes may change)
+  else if (e.body.solid) AddToPlacement(body);
   return e;
+}
+
+void Space::Truncate(std::size_t first) {
+  if (placing_) throw LogicError("Space::Truncate while placing");
+  if (first >= entities_.size()) return;
+  for (std::size_t i = first; i < entities_.size(); ++i) {
+    const Entity& e = *entities_[i];
+    by_id_.erase(e.Id());
+    if (floor_ && e.FindPart<FloorPart>() == floor_) floor_ = nullptr;
+  }
+  const auto later = [first](const Entity* e) { return e->Index() >= first; };
+  robots_.erase(std::remove_if(robots_.begin(), robots_.end(), later), robots_.end());
+  lights_.erase(std::remove_if(lights_.begin(), lights_.end(), later), lights_.end());
+  entities_.resize(first);
+  body_of_entity_.resize(first);
+  if (indexed_) {
+    BuildIndex();
+    return;
+  }
+  // Before the index: the placement grid again, of the bodies that stay.
+  std::vector<BodyRecord> kept;
+  placement_cells_.clear();
+  placement_large_.clear();
+  for (std::uint32_t b = 0; b < bodies_.size(); ++b)
+    if (bodies_[b].entity < first) {
+      body_of_entity_[bodies_[b].entity] = static_cast<std::uint32_t>(kept.size());
+      kept.push_back(bodies_[b]);
+    }
+  bodies_ = std::move(kept);
+  for (std::uint32_t b = 0; b < bodies_.size(); ++b)
+    if (entities_[bodies_[b].entity]->body.solid) AddToPlacement(b);
 }
 
 void Space::AddToPlacement(std::uint32_t body) {

@@ -84,8 +84,11 @@ class Space {
 
   // Takes ownership; the id must be new (the loader checks and reports duplicates). Entities
   // whose body is not solid (lights, the floor) get a record but stay out of every query.
-  // InputError for a second entity with a FloorPart.
+  // InputError for a second entity with a FloorPart. After BuildIndex, the index is built
+  // again with it (entities added by the loop functions before the run starts).
   Entity& Add(std::unique_ptr<Entity> entity);
+  // Removes the entities of index `first` and above (the last ones added), re-indexing.
+  void Truncate(std::size_t first);
   Entity* Find(const std::string& id) const;
   const std::vector<std::unique_ptr<Entity>>& Entities() const { return entities_; }
   const std::vector<Entity*>& Robots() const { return robots_; }

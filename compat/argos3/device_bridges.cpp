@@ -2,7 +2,9 @@
 
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_base_ground_sensor.h>
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_gripper_actuator.h>
+#include <argos3/plugins/robots/eye-bot/control_interface/ci_eyebot_light_sensor.h>
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_light_sensor.h>
+#include <argos3/plugins/robots/generic/control_interface/ci_proximity_sensor.h>
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_motor_ground_sensor.h>
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_proximity_sensor.h>
 #include <argos3/plugins/robots/foot-bot/control_interface/ci_footbot_turret_actuator.h>
@@ -26,6 +28,8 @@
 #include "common/control_interface/ci_differential_steering_actuator.h"
 #include "common/control_interface/ci_differential_steering_sensor.h"
 #include "common/robots/eyebot/ci_eyebot_flight_actuator.h"
+#include "common/robots/eyebot/ci_eyebot_light_sensor.h"
+#include "common/robots/epuck/ci_epuck_proximity_sensor.h"
 #include "common/robots/footbot/ci_footbot_base_ground_sensor.h"
 #include "common/robots/footbot/ci_footbot_gripper_actuator.h"
 #include "common/robots/footbot/ci_footbot_light_sensor.h"
@@ -92,6 +96,47 @@ class RingSensor final : public BridgedSensor<TArgos, TSwarmanoid> {
       this->m_tReadings[i].Angle = Angle(in[i].angle);
     }
   }
+};
+
+// ARGoS3's generic proximity sensor: the values of the robot's own ring, in ARGoS3's order
+// (sensor i at (i + 0.5) * 360 / N deg CCW from the front). The foot-bot's ring is laid out so
+// already; the e-puck's IR0..IR7 run clockwise from the front-right, so ARGoS3's sensor i is
+// IR(7 - i), each within 22.5 deg of ARGoS3's angle for it.
+class GenericProximity final : public CCI_ProximitySensor, public SensorBridge {
+ public:
+  explicit GenericProximity(const BridgeContext& context) { GenericProximity::Rebind(context); }
+  CCI_Sensor& Sensor() override { return *this; }
+  void Rebind(const BridgeContext& context) override {
+    auto& own = context.host.GetSensor<sw::CCI_Sensor>(context.name);
+    footbot_ = dynamic_cast<sw::CCI_FootBotProximitySensor*>(&own);
+    epuck_ = dynamic_cast<sw::CCI_EPuckProximitySensor*>(&own);
+    source_ = &own;
+    m_bEnabled = own.IsEnabled();
+  }
+  void Sense() override {
+    if (footbot_) {
+      const auto& in = footbot_->GetReadings();
+      m_tReadings.resize(in.size());
+      for (std::size_t i = 0; i < in.size(); ++i) m_tReadings[i] = in[i].value;
+    } else if (epuck_) {
+      const auto& in = epuck_->GetReadings();
+      m_tReadings.resize(in.size());
+      for (std::size_t i = 0; i < in.size(); ++i) m_tReadings[i] = in[in.size() - 1 - i].value;
+    }
+  }
+  void Enable() override {
+    CCI_ProximitySensor::Enable();
+    source_->Enable();
+  }
+  void Disable() override {
+    CCI_ProximitySensor::Disable();
+    source_->Disable();
+  }
+
+ private:
+  sw::CCI_Sensor* source_ = nullptr;
+  sw::CCI_FootBotProximitySensor* footbot_ = nullptr;
+  sw::CCI_EPuckProximitySensor* epuck_ = nullptr;
 };
 
 // Ground sensors: value, and offset in cm.
@@ -351,6 +396,8 @@ const std::map<std::string, SensorMaker>& Sensors() {
   static const std::map<std::string, SensorMaker> sensors = {
       {"footbot_proximity", MakeSensor<RingSensor<CCI_FootBotProximitySensor, sw::CCI_FootBotProximitySensor>>()},
       {"footbot_light", MakeSensor<RingSensor<CCI_FootBotLightSensor, sw::CCI_FootBotLightSensor>>()},
+      {"eyebot_light", MakeSensor<RingSensor<CCI_EyeBotLightSensor, sw::CCI_EyeBotLightSensor>>()},
+      {"proximity", MakeSensor<GenericProximity>()},
       {"footbot_motor_ground",
        MakeSensor<GroundSensor<CCI_FootBotMotorGroundSensor, sw::CCI_FootBotMotorGroundSensor>>()},
       {"footbot_base_ground", MakeSensor<GroundSensor<CCI_FootBotBaseGroundSensor, sw::CCI_FootBotBaseGroundSensor>>()},

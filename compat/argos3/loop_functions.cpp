@@ -124,10 +124,12 @@ void LoopFunctionsAdapter::Init(const swarmanoid::ConfigNode& xml, swarmanoid::s
   }
   node_ = CConfigurationNode::Of(xml.Element(), xml.File());
   InOutputFolder in_output(simulation);
-  if (again)
+  if (again) {
+    session.AddEntitiesAgain();
     loop_functions_->Reset();
-  else
+  } else {
     loop_functions_->Init(node_);
+  }
 }
 
 void LoopFunctionsAdapter::Reset() {

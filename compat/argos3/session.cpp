@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <mutex>
+#include <sstream>
 
 #include "compat/argos3/controller_adapter.h"
 #include "simulator/entity.h"
@@ -170,10 +171,99 @@ bool CSession::MoveTo(sw::sim::Entity& e, const CVector3& position, const CQuate
   return true;
 }
 
+namespace {
+
+std::string Triple(Real a, Real b, Real c) {
+  std::ostringstream s;
+  s.precision(17);
+  s << a << "," << b << "," << c;
+  return s.str();
+}
+
+// The <body> of an entity ARGoS3 code made: position (m), orientation as yaw, pitch, roll (deg).
+std::string BodyXml(const CVector3& position, const CQuaternion& orientation) {
+  CRadians z, y, x;
+  orientation.ToEulerAngles(z, y, x);
+  return "<body position=\"" + Triple(position.GetX(), position.GetY(), position.GetZ()) + "\" orientation=\"" +
+         Triple(ToDegrees(z).GetValue(), ToDegrees(y).GetValue(), ToDegrees(x).GetValue()) + "\"/>";
+}
+
+}  // namespace
+
+// The element an arena would hold for it: ARGoS3's AddEntity builds the entity with its
+// controller, as the arena's children are built (Simulation::AddEntityElement), without
+// checking overlaps (the loop functions move it next, as ARGoS3's examples do).
 void CSession::AddEntity(CEntity& entity) {
-  THROW_ARGOSEXCEPTION("AddEntity(" << entity.GetId()
-                                    << "): adding entities from the loop functions is not available in this build; "
-                                       "declare the entity in the experiment file (a <distribute> block places many)");
+  const std::string id = entity.GetId();
+  for (const SAdded& a : added_)
+    if (a.Wrapper == &entity) THROW_ARGOSEXCEPTION("AddEntity(" << id << "): the entity was added already");
+  std::unique_ptr<CEntity> owned(&entity);  // ARGoS3 code made it with new: the space owns it
+  if (simulation_.Started()) {
+    failed_.push_back(std::move(owned));
+    THROW_ARGOSEXCEPTION("AddEntity(" << id
+                                      << "): entities are added in the loop functions' Init here, before the first "
+                                         "tick; adding one during the run (PreStep, PostStep) is not available in "
+                                         "this build: add it in Init and move it out of the way (MoveEntity)");
+  }
+  std::string type, xml;
+  if (auto* robot = dynamic_cast<CRobotEntity*>(&entity)) {
+    type = robot->GetTypeDescription();
+    xml = "<" + type + " id=\"" + id + "\">" + BodyXml(robot->GetInitPosition(), robot->GetInitOrientation()) +
+          "<controller config=\"" + robot->GetControllableEntity().GetControllerId() + "\"/></" + type + ">";
+  } else if (auto* box = dynamic_cast<CBoxEntity*>(&entity)) {
+    type = "box";
+    xml = "<box id=\"" + id + "\" size=\"" + Triple(box->GetSize().GetX(), box->GetSize().GetY(), box->GetSize().GetZ()) +
+          "\" movable=\"" + (box->GetEmbodiedEntity().IsMovable() ? "true" : "false") + "\" mass=\"" +
+          ToString(box->GetMass()) + "\">" + BodyXml(box->GetInitPosition(), box->GetInitOrientation()) + "</box>";
+  } else if (auto* cylinder = dynamic_cast<CCylinderEntity*>(&entity)) {
+    type = "cylinder";
+    xml = "<cylinder id=\"" + id + "\" radius=\"" + ToString(cylinder->GetRadius()) + "\" height=\"" +
+          ToString(cylinder->GetHeight()) + "\" movable=\"" +
+          (cylinder->GetEmbodiedEntity().IsMovable() ? "true" : "false") + "\" mass=\"" + ToString(cylinder->GetMass()) +
+          "\">" + BodyXml(cylinder->GetInitPosition(), cylinder->GetInitOrientation()) + "</cylinder>";
+  } else if (auto* light = dynamic_cast<CLightEntity*>(&entity)) {
+    type = "light";
+    const CColor c = light->GetColor();
+    xml = "<light id=\"" + id + "\" color=\"" + std::to_string(c.GetRed()) + "," + std::to_string(c.GetGreen()) + "," +
+          std::to_string(c.GetBlue()) + "\" intensity=\"" + ToString(light->GetIntensity()) + "\">" +
+          BodyXml(light->GetPosition(), CQuaternion()) + "</light>";
+  } else {
+    failed_.push_back(std::move(owned));
+    THROW_ARGOSEXCEPTION("AddEntity(" << id << "): entities of type \"" << entity.GetTypeDescription()
+                                      << "\" cannot be added here; foot-bots, eye-bots, e-pucks, boxes, cylinders "
+                                         "and lights can");
+  }
+  auto element = std::make_unique<sw::ConfigDocument>(
+      sw::ConfigDocument::Parse(xml, "the loop functions' AddEntity(" + id + ")"));
+  sw::sim::Entity* added = nullptr;
+  try {
+    added = &simulation_.AddEntityElement(element->Root(), true);
+  } catch (const std::exception& e) {
+    failed_.push_back(std::move(owned));
+    THROW_ARGOSEXCEPTION("AddEntity(" << id << "): " << e.what());
+  }
+  entity.SetSwarmanoidEntity(added);
+  Index(entity, type);
+  by_entity_[added] = &entity;
+  wrappers_.push_back(std::move(owned));
+  added_.push_back({&entity, std::move(element)});
+}
+
+// CSimulator::Reset: the simulation's Reset removed what the loop functions added, and their
+// Reset (not Init) follows: the entities are built again where they were first added.
+void CSession::AddEntitiesAgain() {
+  for (SAdded& a : added_) {
+    for (auto it = by_entity_.begin(); it != by_entity_.end();)
+      it = it->second == a.Wrapper ? by_entity_.erase(it) : std::next(it);
+    sw::sim::Entity* added = nullptr;
+    try {
+      added = &simulation_.AddEntityElement(a.Element->Root(), true);
+    } catch (const std::exception& e) {
+      THROW_ARGOSEXCEPTION("Reset: AddEntity(" << a.Wrapper->GetId() << ") again: " << e.what());
+    }
+    a.Wrapper->SetSwarmanoidEntity(added);
+    by_entity_[added] = a.Wrapper;
+  }
 }
 
 void CSession::RemoveEntity(CEntity& entity) {

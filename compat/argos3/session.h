@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/configuration/config_node.h"
 #include "compat/argos3/device_bridges.h"
 
 namespace swarmanoid::sim {
@@ -49,6 +50,9 @@ class CSession {
   // Builds an entity that ARGoS3 code made with new and hands to AddEntity; the session owns it.
   void AddEntity(CEntity& entity);
   void RemoveEntity(CEntity& entity);
+  // After CSimulator::Reset (the loop functions kept, their Reset called instead of Init): the
+  // entities AddEntity added, built again where they were added.
+  void AddEntitiesAgain();
 
   // The ARGoS3 controller of a robot's swarmanoid controller (nullptr when it is not one).
   static ControllerAdapter* AdapterOf(const swarmanoid::sim::Entity& robot);
@@ -84,6 +88,13 @@ class CSession {
   std::vector<std::unique_ptr<CEntity>> wrappers_;
   std::map<const swarmanoid::sim::Entity*, CEntity*> by_entity_;
   bool keeping_ = false;
+  // What AddEntity added (in order), with the element it was built from.
+  struct SAdded {
+    CEntity* Wrapper;
+    std::unique_ptr<swarmanoid::ConfigDocument> Element;
+  };
+  std::vector<SAdded> added_;
+  std::vector<std::unique_ptr<CEntity>> failed_;  // made with new, refused: owned all the same
   std::map<std::string, SKeptController> kept_controllers_;
   std::unique_ptr<CLoopFunctions> kept_loop_functions_;
 };

@@ -17,10 +17,12 @@ void LEDMedium::Init(const ConfigNode& xml, Simulation& simulation) {
   const double cell = xml.GetPositive("cell", kDefaultCell);
   const math::Vector2 pad(cell, cell);
   grid_.Configure(space.ArenaMin() - pad, space.ArenaMax() + pad, cell);
-  for (const auto& e : space.Entities()) {
-    const auto* single = e->FindPart<SingleLEDPart>();
-    if (e->leds || single) sources_.push_back({e.get(), e->leds.get(), single});
-  }
+  for (const auto& e : space.Entities()) EntityAdded(*e);
+}
+
+void LEDMedium::EntityAdded(const Entity& e) {
+  const auto* single = e.FindPart<SingleLEDPart>();
+  if (e.leds || single) sources_.push_back({&e, e.leds.get(), single});
 }
 
 void LEDMedium::Update() {

@@ -34,6 +34,7 @@ class LEDMedium final : public Medium {
 
   const char* Kind() const override { return "led"; }
   void Init(const ConfigNode& xml, Simulation& simulation) override;
+  void EntityAdded(const Entity& entity) override;
   void Update() override;
 
   // The medium a camera uses (its `medium` attribute, or the only LED medium).

@@ -13,6 +13,7 @@
 
 namespace swarmanoid::sim {
 
+class Entity;
 class Simulation;
 
 class Medium : public Plugin {
@@ -26,6 +27,8 @@ class Medium : public Plugin {
   virtual void Init(const ConfigNode& xml, Simulation& simulation) = 0;
   // The update phase (and once before the first tick). Runs alone: no sensor reads meanwhile.
   virtual void Update() = 0;
+  // An entity added after Init, before the run starts (a loop functions' Init adding robots).
+  virtual void EntityAdded(const Entity& entity) { (void)entity; }
 
   const std::string& Id() const { return id_; }
   void SetId(std::string id) { id_ = std::move(id); }

@@ -4,6 +4,9 @@
 //                                 post_step, destroy): a loop function failing during a run;
 //                                 with `only_seed`, only in the run of that seed (a batch with
 //                                 one failing run).
+//   test_adding_loop_functions    adds each of its child elements (entities, as an arena's
+//                                 children) in Init (Simulation::AddEntityElement); with
+//                                 `add_at`, tries to add a foot-bot at that tick too.
 //   soak_check                    every `period` ticks: checks, the slow way (every movable body
 //                                 against every body, not through the grid it checks), that no
 //                                 two bodies overlap, and logs the resident memory. At the end
@@ -50,6 +53,25 @@ class ThrowingLoopFunctions : public sim::LoopFunctions {
   sim::Simulation* simulation_ = nullptr;
   std::uint64_t throw_at_ = 5;
   std::string where_;
+};
+
+class AddingLoopFunctions : public sim::LoopFunctions {
+ public:
+  void Init(const ConfigNode& xml, sim::Simulation& simulation) override {
+    simulation_ = &simulation;
+    add_at_ = xml.Get<std::uint64_t>("add_at", 0);
+    for (const ConfigNode& child : xml.Children()) simulation.AddEntityElement(child);
+    late_ = ConfigDocument::Parse(R"(<foot-bot id="too_late"><body position="0,0,0"/><controller config="wc"/></foot-bot>)",
+                                  "too_late.xml");
+  }
+  void PostStep() override {
+    if (add_at_ > 0 && simulation_->Tick() == add_at_) simulation_->AddEntityElement(late_.Root());
+  }
+
+ private:
+  sim::Simulation* simulation_ = nullptr;
+  std::uint64_t add_at_ = 0;
+  ConfigDocument late_;
 };
 
 // Resident set size from /proc/self/statm (KiB); 0 where it cannot be read.
@@ -135,6 +157,11 @@ SWARMANOID_REGISTER_LOOP_FUNCTIONS(ThrowingLoopFunctions,
                                                    {"where", "string", "post_step", "",
                                                     "init, pre_step, post_step or destroy"},
                                                    {"only_seed", "int", "", "", "throw only in the run of this seed"}}})
+SWARMANOID_REGISTER_LOOP_FUNCTIONS(AddingLoopFunctions,
+                                   {.name = "test_adding_loop_functions",
+                                    .short_description = "Test: adds its child elements' entities in Init",
+                                    .parameters = {{"add_at", "int", "0", "ticks",
+                                                    "tick at which to add one more (0: never)"}}})
 SWARMANOID_REGISTER_LOOP_FUNCTIONS(SoakCheck,
                                    {.name = "soak_check",
                                     .short_description = "Soak run: no overlap, flat memory",

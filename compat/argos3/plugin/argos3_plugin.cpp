@@ -50,8 +50,37 @@ class QuadRotorPositionActuator final : public swarmanoid::sim::SimulatedActuato
   std::unique_ptr<swarmanoid::sim::SimulatedActuator> flight_;
 };
 
+// ARGoS3's generic <proximity> sensor (CCI_ProximitySensor): the robot's own ring under
+// ARGoS3's name, footbot_proximity on a foot-bot, epuck_proximity on an e-puck, with its
+// defaults (the layer's bridge lays the readings out in ARGoS3's order).
+class ProximitySensor final : public swarmanoid::sim::SimulatedSensor {
+ public:
+  void Attach(swarmanoid::sim::Entity& robot, swarmanoid::sim::Simulation& simulation,
+              const swarmanoid::ConfigNode& xml) override {
+    const std::string own = robot.Type() == "e-puck" ? "epuck_proximity:default" : "footbot_proximity:default";
+    ring_ = simulation.Registry().Create<swarmanoid::sim::SimulatedSensor>("sensor", own);
+    ring_->Attach(robot, simulation, xml);
+  }
+  void Update() override { ring_->Update(); }
+  void Reset() override { ring_->Reset(); }
+  swarmanoid::CCI_Sensor& Interface() override { return ring_->Interface(); }
+
+ private:
+  std::unique_ptr<swarmanoid::sim::SimulatedSensor> ring_;
+};
+
 }  // namespace
 }  // namespace argos::compat
+
+SWARMANOID_REGISTER_SENSOR(argos::compat::ProximitySensor,
+                           {.name = "proximity:default",
+                            .short_description = "ARGoS3's generic proximity sensor: the robot's own ring under ARGoS3's name",
+                            .long_description = "For ARGoS3 controllers (CCI_ProximitySensor): footbot_proximity on a "
+                                                "foot-bot, epuck_proximity on an e-puck, with their defaults; the "
+                                                "readings in ARGoS3's order (sensor i at (i + 0.5) * 360 / N deg CCW "
+                                                "from the front).",
+                            .author = "swarmanoid",
+                            .robots = {"foot-bot", "e-puck"}})
 
 SWARMANOID_REGISTER_ACTUATOR(argos::compat::QuadRotorPositionActuator,
                              {.name = "quadrotor_position:default",

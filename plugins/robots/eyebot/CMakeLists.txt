@@ -4,4 +4,5 @@ swarmanoid_add_plugin(eyebot
   eyebot_drawing.cpp
   eyebot_entity.cpp
   eyebot_flight.cpp
+  eyebot_light_sensor.cpp
   eyebot_pan_tilt_camera.cpp)

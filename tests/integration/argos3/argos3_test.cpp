@@ -6,12 +6,14 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "integration/harness.h"
 #include "simulator/compat_xml.h"
+#include "simulator/entity.h"
 
 #ifdef SWARMANOID_ARGOS3_PROJECT_DIR
 
@@ -347,6 +349,79 @@ TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh r
   CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 200\n"));
   CHECK_THAT(log, ContainsSubstring("clock 200\nfb0 "));
   CHECK_THAT(log, ContainsSubstring("# tick\ton_black\tturns\n1\t"));
+}
+
+const std::string kPlace = std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/experiments/place.argos";
+
+// place.argos's end: every robot's pose, and its loop functions' file.
+std::string RunPlace(const std::string& out, const std::string& override_a = "", const std::string& override_b = "") {
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  for (const std::string& o : {override_a, override_b})
+    if (!o.empty()) doc.ApplyOverride(o);
+  auto simulation = LoadArgos3(doc, out);
+  simulation->Run();
+  simulation->Finish();
+  std::ostringstream poses;
+  poses.precision(17);
+  for (const auto* robot : simulation->GetSpace().Robots())
+    poses << robot->Id() << " " << robot->body.position.x() << " " << robot->body.position.y() << "\n";
+  return poses.str() + ReadFile(out + "/walk.txt");
+}
+
+TEST_CASE("ARGoS3 layer: loop functions add robots made with new (AddEntity), which run with their controllers") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  auto simulation = LoadArgos3(doc, out.path);
+  const sim::Space& space = simulation->GetSpace();
+  REQUIRE(space.Robots().size() == 10);  // the file's two, then the eight added
+  std::vector<math::Vector3> start;
+  for (std::size_t i = 0; i < 10; ++i) {
+    const sim::Entity& robot = *space.Robots()[i];
+    CHECK(robot.Id() == (i < 2 ? "fb" + std::to_string(i) : "added" + std::to_string(i - 2)));
+    CHECK(robot.controllable->host);
+    // MoveEntity placed each inside the walls, clear of every other body.
+    CHECK(std::abs(robot.body.position.x()) <= 0.8);
+    CHECK(std::abs(robot.body.position.y()) <= 0.8);
+    CHECK_FALSE(space.ShapeOverlaps(robot.body.shape, robot.body.position.head<2>(), robot.body.yaw,
+                                    static_cast<std::uint32_t>(robot.Index()), nullptr));
+    start.push_back(robot.body.position);
+  }
+  simulation->Run();
+  CHECK(simulation->Tick() == 100);
+  for (std::size_t i = 2; i < 10; ++i) CHECK((space.Robots()[i]->body.position - start[i]).norm() > 0.05);
+  simulation->Finish();
+  const std::string walk = ReadFile(out.path + "/walk.txt");
+  CHECK(std::count(walk.begin(), walk.end(), '\n') == 101);
+}
+
+TEST_CASE("ARGoS3 layer: robots the loop functions add are placed and run the same for any thread count") {
+  TempFolder a, b, c;
+  const std::string one = RunPlace(a.path);
+  CHECK(one == RunPlace(b.path, "framework/system@threads=2"));
+  CHECK(one != RunPlace(c.path, "framework/experiment@random_seed=8"));
+}
+
+TEST_CASE("ARGoS3 layer: AddEntity during the run is an error naming the entity and where to add it") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  doc.ApplyOverride("loop_functions/place@late=true");
+  auto simulation = LoadArgos3(doc, out.path);
+  CHECK_THROWS_WITH(simulation->Run(), ContainsSubstring("AddEntity(too_late)") &&
+                                           ContainsSubstring("in the loop functions' Init here, before the first tick"));
+}
+
+TEST_CASE("ARGoS3 layer: an embedding program's Reset keeps the robots its loop functions added") {
+  TempFolder work;
+  fs::create_directory_symlink(kProject + "/build", work.path + "/build");
+  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + kPlace +
+                              "' 11 22 walk.txt > log 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string log = ReadFile(work.path + "/log");
+  INFO(log);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK_THAT(log, ContainsSubstring("OK"));
+  CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 100\nadded0 "));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // a box, a ground sensor over a black square, a grey floor under the contact threshold.
 #include <cmath>
 
+#include "common/robots/eyebot/ci_eyebot_light_sensor.h"
 #include "common/robots/footbot/ci_footbot_base_ground_sensor.h"
 #include "common/robots/footbot/ci_footbot_light_sensor.h"
 #include "common/robots/footbot/ci_footbot_motor_ground_sensor.h"
@@ -49,6 +50,41 @@ TEST_CASE("light sensors: a light behind a box is occluded, two lights add up") 
   CHECK(r[5].value == Approx(std::cos(7.5 * math::kPi / 180)).margin(1e-12));
   CHECK(r[6].value == Approx(std::cos(7.5 * math::kPi / 180)).margin(1e-12));
   CHECK(r[18].value == 0.0);
+}
+
+TEST_CASE("light sensors: the eye-bot's ring, 0.10 m above its base, sees over a wall the foot-bot does not") {
+  NoWarnings no_warnings;
+  Experiment e;
+  e.arena_attributes = R"(size="4,4,3" center="0,0,1.5")";
+  e.controllers = "<controllers>" + WheelsConfig("c", 0, 0, "", R"(<footbot_light range="2"/>)") +
+                  R"(<test_chatty_controller id="idle" library="libtest_controllers"><sensors><eyebot_light range="1.5"/></sensors></test_chatty_controller>)" +
+                  "</controllers>";
+  // A light 1 m ahead of eb0 (on the ground) at its ring's height, and one 1 m ahead of eb1 (at
+  // 1 m) and of fb0 below it, at eb1's ring's height, behind a 1 m wall. The rings' ranges keep
+  // each robot to the light 1 m (1.4 m for fb0) from it.
+  e.arena = R"(<eye-bot id="eb0"><body position="-1,-1,0"/><controller config="idle"/></eye-bot>
+    <light id="low" intensity="1"><body position="0,-1,0.10"/></light>
+    <eye-bot id="eb1"><body position="-1,1,1"/><controller config="idle"/></eye-bot>)" +
+            FootBot("fb0", "-1,1,0", 0, "c") +
+            R"(<box id="wall" size="0.1,0.6,1"><body position="-0.5,1,0"/></box>
+    <light id="high" intensity="1"><body position="0,1,1.10"/></light>)";
+  e.engines = R"(<physics_engines><kinematics2d id="k2d"><entities type="foot-bot"/></kinematics2d>
+    <pointmass3d id="pm3d"><entities type="eye-bot"/></pointmass3d></physics_engines>)";
+  auto s = Load(e.Text());
+  s->Step();
+  const auto& low = SensorOf<CCI_EyeBotLightSensor>(*s, "eb0").GetReadings();
+  const double deg = math::kPi / 180;
+  CHECK(low[0].value == Approx(0.5 * std::cos(7.5 * deg)).margin(1e-12));
+  CHECK(low[23].value == Approx(0.5 * std::cos(7.5 * deg)).margin(1e-12));
+  CHECK(low[5].value == Approx(0.5 * std::cos(82.5 * deg)).margin(1e-9));
+  for (std::size_t i = 6; i <= 17; ++i) CHECK(low[i].value == 0.0);
+  // eb1 flies above the wall: the high light is 1 m ahead, level with its ring.
+  const auto& high = SensorOf<CCI_EyeBotLightSensor>(*s, "eb1").GetReadings();
+  CHECK(high[0].value == Approx(0.5 * std::cos(7.5 * deg)).margin(1e-12));
+  CHECK(high[5].value == Approx(0.5 * std::cos(82.5 * deg)).margin(1e-9));
+  // The foot-bot under it: the wall hides the high light.
+  for (const auto& reading : SensorOf<CCI_FootBotLightSensor>(*s, "fb0").GetReadings()) CHECK(reading.value == 0.0);
+  no_warnings.Check();
 }
 
 namespace {

@@ -51,8 +51,10 @@ class CLoopFunctions : public CBaseConfigurableResource {
   virtual bool MoveEntity(CEmbodiedEntity& c_entity, const CVector3& c_position, const CQuaternion& c_orientation,
                           bool b_check_only = false, bool b_ignore_collisions = false);
   // Builds an entity made with new (CFootBotEntity(id, controller id, position...)): its
-  // robot, devices and controller, as if the XML had it. The space owns it from then on.
+  // robot, devices and controller, as if the XML had it, even where it overlaps a body (move it
+  // next). The space owns it from then on. In Init only: during the run, an error.
   virtual void AddEntity(CEntity& c_entity);
+  // Not available here: an error saying to move the entity out of the way (MoveEntity).
   virtual void RemoveEntity(const std::string& str_entity_id);
   virtual void RemoveEntity(CEntity& c_entity);
 

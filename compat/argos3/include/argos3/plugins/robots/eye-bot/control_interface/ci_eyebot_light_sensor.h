@@ -1,6 +1,6 @@
 #pragma once
-// The eye-bot's light sensors. swarmanoid's eye-bot carries none: a controller that asks for
-// eyebot_light gets an error naming what the eye-bot has instead.
+// The eye-bot's 24 light sensors around its frame: swarmanoid's eyebot_light (readings in
+// [0, 1], sensor i at (i + 0.5) * 15 deg CCW from the front).
 #include <vector>
 
 #include <argos3/core/control_interface/ci_sensor.h>
