@@ -75,10 +75,9 @@ class ProximitySensor final : public swarmanoid::sim::SimulatedSensor {
 SWARMANOID_REGISTER_SENSOR(argos::compat::ProximitySensor,
                            {.name = "proximity:default",
                             .short_description = "ARGoS3's generic proximity sensor: the robot's own ring under ARGoS3's name",
-                            .long_description = "For ARGoS3 controllers (CCI_ProximitySensor): footbot_proximity on a "
-                                                "foot-bot, epuck_proximity on an e-puck, with their defaults; the "
-                                                "readings in ARGoS3's order (sensor i at (i + 0.5) * 360 / N deg CCW "
-                                                "from the front).",
+                            .long_description = "For ARGoS3 controllers (CCI_ProximitySensor): the foot-bot's or the "
+                                                "e-puck's own proximity ring, with its defaults; the readings in "
+                                                "ARGoS3's order (sensor i at (i + 0.5) * 360 / N deg CCW from the front).",
                             .author = "swarmanoid",
                             .robots = {"foot-bot", "e-puck"}})
 

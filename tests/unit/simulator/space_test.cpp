@@ -14,6 +14,7 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <set>
 
@@ -96,7 +97,44 @@ TEST_CASE("space: entities by id and index; the floor is unique", "[space]") {
   CHECK_THROWS_WITH(space.Add(std::move(another)),
                     Catch::Matchers::ContainsSubstring("'floor2' is a second floor: an arena has one floor"));
   space.BuildIndex();
-  CHECK_THROWS_AS(space.Add(Cylinder("late", 0, 0, false)), LogicError);
+}
+
+TEST_CASE("space: an entity added after the index is indexed at once; Truncate removes the last ones", "[space]") {
+  Space space;
+  space.SetArena(math::Vector3(4, 4, 1), math::Vector3(0, 0, 0.5));
+  space.Add(Cylinder("wall", -1, 0, false));
+  space.Add(Cylinder("mover", 1, 0, true));
+  space.BuildIndex();
+  // The loop functions add a static and a movable body before the run starts.
+  Entity& post = space.Add(Cylinder("post", 0, 1, false));
+  Entity& late = space.Add(Cylinder("late", 0, -1, true));
+  CHECK(late.Index() == 3);
+  std::string with;
+  CHECK(space.ShapeOverlaps(late.body.shape, math::Vector2(0, 1.05), math::Radians(0), UINT32_MAX, &with));
+  CHECK(with == "post");
+  CHECK(space.ShapeOverlaps(post.body.shape, math::Vector2(0.05, -1), math::Radians(0), UINT32_MAX, &with));
+  CHECK(with == "late");
+  std::vector<std::uint32_t> near;
+  space.GatherNear(math::Vector2(0, -1), 0.05, near);
+  REQUIRE(near.size() == 1);
+  CHECK(space.Body(near[0]).entity == late.Index());
+  // The movable one moves with the index as the others do.
+  late.body.position.x() = 1.5;
+  space.UpdateIndex();
+  near.clear();
+  space.GatherNear(math::Vector2(1.5, -1), 0.05, near);
+  REQUIRE(near.size() == 1);
+  CHECK(space.Body(near[0]).entity == late.Index());
+
+  space.Truncate(2);
+  CHECK(space.Entities().size() == 2);
+  CHECK(space.Find("post") == nullptr);
+  CHECK(space.Find("late") == nullptr);
+  CHECK_FALSE(space.ShapeOverlaps(Cylinder("probe", 0, 0, true)->body.shape, math::Vector2(0, 1), math::Radians(0),
+                                  UINT32_MAX, &with));
+  CHECK(space.ShapeOverlaps(Cylinder("probe", 0, 0, true)->body.shape, math::Vector2(1, 0.05), math::Radians(0),
+                            UINT32_MAX, &with));
+  CHECK(with == "mover");
 }
 
 TEST_CASE("space: placement checks before and after indexing agree", "[space]") {
