@@ -173,6 +173,25 @@ class Translator {
     }
   }
 
+  // Controllers read their input files in Init with the working folder set to the run's output
+  // folder: a <params> attribute (at any depth) naming an existing file relative to the working
+  // folder, as ARGoS3 would open it, is given as its absolute path. Nothing else is touched (an
+  // output name does not exist yet).
+  void InputFiles(XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string value = a->Value();
+      if (value.empty() || value.size() > 4096 || fs::path(value).is_absolute()) continue;
+      std::error_code ec;
+      const fs::path candidate = fs::path(cwd_) / value;
+      if (!fs::is_regular_file(candidate, ec)) continue;
+      const std::string absolute = fs::weakly_canonical(candidate, ec).string();
+      Notice(e, a->Name(), "names a file of the working folder: read from " + absolute +
+                               " (ARGoS3 code runs in the run's output folder here)");
+      e->SetAttribute(a->Name(), absolute.c_str());
+    }
+    for (XMLElement* child : Children(e)) InputFiles(child);
+  }
+
   // --- <framework> ---------------------------------------------------------------------------
   void Framework(XMLElement* framework) {
     if (XMLElement* system = framework->FirstChildElement("system")) {
@@ -315,6 +334,7 @@ class Translator {
         continue;
       }
       const RobotSettings& s = settings_[Text(c, "id")];
+      if (XMLElement* params = c->FirstChildElement("params")) InputFiles(params);
       uses_gripper_ = uses_gripper_ || Device(c, "actuators", "footbot_gripper") != nullptr;
       for (const char* section : {"sensors", "actuators"})
         for (XMLElement* d : Children(c->FirstChildElement(section))) DeviceElement(d, section);

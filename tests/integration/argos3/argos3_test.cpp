@@ -351,6 +351,34 @@ TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh r
   CHECK_THAT(log, ContainsSubstring("# tick\ton_black\tturns\n1\t"));
 }
 
+TEST_CASE("ARGoS3 layer: a controller's <params> naming a file of the working folder reads it from there") {
+  TempFolder out;
+  const std::string xml =
+      "<?xml version=\"1.0\" ?>\n<argos-configuration>\n"
+      "<framework><experiment length=\"1\" ticks_per_second=\"10\" random_seed=\"1\" /></framework>\n"
+      "<controllers>\n<test_walker_controller id=\"w\" library=\"build/controllers/test_walker/libtest_walker\">\n"
+      "<actuators><differential_steering implementation=\"default\" /><leds implementation=\"default\" /></actuators>\n"
+      "<sensors><footbot_proximity implementation=\"default\" /><footbot_motor_ground implementation=\"default\" /></sensors>\n"
+      "<params threshold=\"0.1\" output=\"mine.txt\"><table file=\"build/controllers/test_walker/libtest_walker.so\" /></params>\n"
+      "</test_walker_controller>\n</controllers>\n"
+      "<arena size=\"2,2,1\" center=\"0,0,0.5\"><floor id=\"floor\" source=\"loop_functions\" />\n"
+      "<foot-bot id=\"f\"><body position=\"0,0,0\" orientation=\"0,0,0\" /><controller config=\"w\" /></foot-bot>\n"
+      "</arena>\n<physics_engines><dynamics2d id=\"d\" /></physics_engines>\n</argos-configuration>\n";
+  ConfigDocument doc = ConfigDocument::Parse(xml, "inputs.argos");
+  sim::Argos3Translation translation;
+  auto simulation = LoadArgos3(doc, out.path, &translation);
+  std::string notices;
+  for (const auto& n : translation.notices) notices += n + "\n";
+  CHECK_THAT(notices, ContainsSubstring("inputs.argos:8: <table> attribute 'file': names a file of the working folder: read from /"));
+  const ConfigNode params = doc.Root().RequiredChild("controllers").Children()[0].RequiredChild("params");
+  const std::string file = params.RequiredChild("table").GetText("file");
+  CHECK(fs::path(file).is_absolute());
+  CHECK(fs::exists(file));
+  // A name that is no file of the working folder stays as it is (an output, say).
+  CHECK(params.GetText("output") == "mine.txt");
+  CHECK(params.GetText("threshold") == "0.1");
+}
+
 const std::string kPlace = std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/experiments/place.argos";
 
 // place.argos's end: every robot's pose, and its loop functions' file.
