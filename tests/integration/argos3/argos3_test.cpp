@@ -332,12 +332,13 @@ TEST_CASE("ARGoS3 layer: ARGoS3's foot-bot gripper grips a movable cylinder and 
   simulation->Finish();
 }
 
-TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
-  // Run from a folder of its own (the loop functions write walk.txt in the working folder, as
-  // in ARGoS3), whose build/ is the project's.
+// The test project's embedding/reset_twice on `file` with seeds 11 and 22, from a folder of its
+// own (the loop functions write walk.txt in the working folder, as in ARGoS3) whose build/ is the
+// project's: its output, once it exited 0 saying OK.
+std::string ResetTwice(const std::string& file) {
   TempFolder work;
   fs::create_directory_symlink(kProject + "/build", work.path + "/build");
-  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + kWalk +
+  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + file +
                               "' 11 22 walk.txt > log 2>&1";
   const int status = std::system(command.c_str());
   const std::string log = ReadFile(work.path + "/log");
@@ -345,6 +346,12 @@ TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh r
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK_THAT(log, ContainsSubstring("OK"));
+  return log;
+}
+
+TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
+  const std::string log = ResetTwice(kWalk);
+  INFO(log);
   // Each run went to the loop functions' end (200 ticks) and wrote its file from the start.
   CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 200\n"));
   CHECK_THAT(log, ContainsSubstring("clock 200\nfb0 "));
@@ -439,16 +446,8 @@ TEST_CASE("ARGoS3 layer: AddEntity during the run is an error naming the entity 
 }
 
 TEST_CASE("ARGoS3 layer: an embedding program's Reset keeps the robots its loop functions added") {
-  TempFolder work;
-  fs::create_directory_symlink(kProject + "/build", work.path + "/build");
-  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + kPlace +
-                              "' 11 22 walk.txt > log 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string log = ReadFile(work.path + "/log");
+  const std::string log = ResetTwice(kPlace);
   INFO(log);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
-  CHECK_THAT(log, ContainsSubstring("OK"));
   CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 100\nadded0 "));
 }
 
