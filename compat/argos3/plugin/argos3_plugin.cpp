@@ -2,6 +2,8 @@
 // actuator (compat/argos3/robot_link.h) and loads the layer (libargos3core_simulator) at
 // start, so that ARGoS3 libraries find it loaded.
 #include <memory>
+#include <string>
+#include <type_traits>
 
 #include "compat/argos3/robot_link.h"
 #include "simulator/entity.h"
@@ -32,41 +34,42 @@ class RobotLinkActuator final : public CRobotLink, public swarmanoid::sim::Simul
   swarmanoid::sim::SingleLEDPart* beacon_ = nullptr;
 };
 
-// ARGoS3's <quadrotor_position> actuator of the eye-bot: swarmanoid's eyebot_flight (position
-// targets), under ARGoS3's element name, so that the ARGoS3 controller's device of that name
-// reaches it (the layer's bridge speaks to its interface).
-class QuadRotorPositionActuator final : public swarmanoid::sim::SimulatedActuator {
+// One of swarmanoid's devices under ARGoS3's element name, so that the ARGoS3 controller's device
+// of that name reaches it (the layer's bridge speaks to its interface): Own(robot) names the
+// registered device it stands for; everything else is that device's.
+template <typename TDevice, typename TInterface>
+class Alias : public TDevice {
  public:
   void Attach(swarmanoid::sim::Entity& robot, swarmanoid::sim::Simulation& simulation,
               const swarmanoid::ConfigNode& xml) override {
-    flight_ = simulation.Registry().Create<swarmanoid::sim::SimulatedActuator>("actuator", "eyebot_flight:default");
-    flight_->Attach(robot, simulation, xml);
+    constexpr bool kSensor = std::is_same_v<TDevice, swarmanoid::sim::SimulatedSensor>;
+    own_ = simulation.Registry().Create<TDevice>(kSensor ? "sensor" : "actuator", Own(robot));
+    own_->Attach(robot, simulation, xml);
   }
-  void Update() override { flight_->Update(); }
-  void Reset() override { flight_->Reset(); }
-  swarmanoid::CCI_Actuator& Interface() override { return flight_->Interface(); }
+  void Update() override { own_->Update(); }
+  void Reset() override { own_->Reset(); }
+  TInterface& Interface() override { return own_->Interface(); }
+
+ protected:
+  virtual std::string Own(const swarmanoid::sim::Entity& robot) const = 0;
 
  private:
-  std::unique_ptr<swarmanoid::sim::SimulatedActuator> flight_;
+  std::unique_ptr<TDevice> own_;
 };
 
-// ARGoS3's generic <proximity> sensor (CCI_ProximitySensor): the robot's own ring under
-// ARGoS3's name, footbot_proximity on a foot-bot, epuck_proximity on an e-puck, with its
-// defaults (the layer's bridge lays the readings out in ARGoS3's order).
-class ProximitySensor final : public swarmanoid::sim::SimulatedSensor {
- public:
-  void Attach(swarmanoid::sim::Entity& robot, swarmanoid::sim::Simulation& simulation,
-              const swarmanoid::ConfigNode& xml) override {
-    const std::string own = robot.Type() == "e-puck" ? "epuck_proximity:default" : "footbot_proximity:default";
-    ring_ = simulation.Registry().Create<swarmanoid::sim::SimulatedSensor>("sensor", own);
-    ring_->Attach(robot, simulation, xml);
-  }
-  void Update() override { ring_->Update(); }
-  void Reset() override { ring_->Reset(); }
-  swarmanoid::CCI_Sensor& Interface() override { return ring_->Interface(); }
+// ARGoS3's <quadrotor_position> actuator of the eye-bot: swarmanoid's eyebot_flight (position
+// targets).
+class QuadRotorPositionActuator final : public Alias<swarmanoid::sim::SimulatedActuator, swarmanoid::CCI_Actuator> {
+  std::string Own(const swarmanoid::sim::Entity&) const override { return "eyebot_flight:default"; }
+};
 
- private:
-  std::unique_ptr<swarmanoid::sim::SimulatedSensor> ring_;
+// ARGoS3's generic <proximity> sensor (CCI_ProximitySensor): the robot's own ring, footbot_proximity
+// on a foot-bot, epuck_proximity on an e-puck, with its defaults (the layer's bridge lays the
+// readings out in ARGoS3's order).
+class ProximitySensor final : public Alias<swarmanoid::sim::SimulatedSensor, swarmanoid::CCI_Sensor> {
+  std::string Own(const swarmanoid::sim::Entity& robot) const override {
+    return robot.Type() == "e-puck" ? "epuck_proximity:default" : "footbot_proximity:default";
+  }
 };
 
 }  // namespace
