@@ -45,15 +45,11 @@ const std::map<std::string, std::string> kMissingRobots = {
 
 // ARGoS3 devices swarmanoid lacks, with what to use instead.
 const std::map<std::string, std::string> kMissingDevices = {
-    {"eyebot_light", "the eye-bot has no light sensor here: use positioning (and the light's position) or "
-                     "eyebot_pan_tilt_camera (the light's LED)"},
     {"eyebot_proximity", "the eye-bot has no proximity sensor here: use eyebot_distance_scanner"},
     {"colored_blob_perspective_camera",
      "ARGoS3's perspective camera looks ahead of the robot; swarmanoid's colored_blob_perspective_camera is the "
      "foot-bot's ceiling camera and has no counterpart: use colored_blob_omnidirectional_camera"},
     {"footbot_encoder", "use differential_steering (the wheels' speeds and distances)"},
-    {"proximity", "ARGoS3's generic proximity sensor (its e-puck's) is not mapped: use the robot's own, "
-                  "epuck_proximity or footbot_proximity"},
     {"quadrotor_speed", "use quadrotor_position (position targets) or the eye-bot's eyebot_flight"},
     {"simple_radios", "use range_and_bearing"},
     {"tags", "use leds (and a camera)"},
@@ -175,6 +171,25 @@ class Translator {
         return;
       }
     }
+  }
+
+  // Controllers read their input files in Init with the working folder set to the run's output
+  // folder: a <params> attribute (at any depth) naming an existing file relative to the working
+  // folder, as ARGoS3 would open it, is given as its absolute path. Nothing else is touched (an
+  // output name does not exist yet).
+  void InputFiles(XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string value = a->Value();
+      if (value.empty() || value.size() > 4096 || fs::path(value).is_absolute()) continue;
+      std::error_code ec;
+      const fs::path candidate = fs::path(cwd_) / value;
+      if (!fs::is_regular_file(candidate, ec)) continue;
+      const std::string absolute = fs::weakly_canonical(candidate, ec).string();
+      Notice(e, a->Name(), "names a file of the working folder: read from " + absolute +
+                               " (ARGoS3 code runs in the run's output folder here)");
+      e->SetAttribute(a->Name(), absolute.c_str());
+    }
+    for (XMLElement* child : Children(e)) InputFiles(child);
   }
 
   // --- <framework> ---------------------------------------------------------------------------
@@ -319,6 +334,7 @@ class Translator {
         continue;
       }
       const RobotSettings& s = settings_[Text(c, "id")];
+      if (XMLElement* params = c->FirstChildElement("params")) InputFiles(params);
       uses_gripper_ = uses_gripper_ || Device(c, "actuators", "footbot_gripper") != nullptr;
       for (const char* section : {"sensors", "actuators"})
         for (XMLElement* d : Children(c->FirstChildElement(section))) DeviceElement(d, section);
@@ -340,9 +356,9 @@ class Translator {
         if (arena_diagonal_ > 0) range = std::min(range, arena_diagonal_);
         camera->SetAttribute("range", range);
       }
-      if (XMLElement* light = Device(c, "sensors", "footbot_light"); light && !light->Attribute("range") && arena_diagonal_ > 0) {
-        light->SetAttribute("range", arena_diagonal_);
-      }
+      for (const char* ring : {"footbot_light", "eyebot_light"})
+        if (XMLElement* light = Device(c, "sensors", ring); light && !light->Attribute("range") && arena_diagonal_ > 0)
+          light->SetAttribute("range", arena_diagonal_);
     }
   }
 

@@ -6,12 +6,14 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "integration/harness.h"
 #include "simulator/compat_xml.h"
+#include "simulator/entity.h"
 
 #ifdef SWARMANOID_ARGOS3_PROJECT_DIR
 
@@ -330,12 +332,13 @@ TEST_CASE("ARGoS3 layer: ARGoS3's foot-bot gripper grips a movable cylinder and 
   simulation->Finish();
 }
 
-TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
-  // Run from a folder of its own (the loop functions write walk.txt in the working folder, as
-  // in ARGoS3), whose build/ is the project's.
+// The test project's embedding/reset_twice on `file` with seeds 11 and 22, from a folder of its
+// own (the loop functions write walk.txt in the working folder, as in ARGoS3) whose build/ is the
+// project's: its output, once it exited 0 saying OK.
+std::string ResetTwice(const std::string& file) {
   TempFolder work;
   fs::create_directory_symlink(kProject + "/build", work.path + "/build");
-  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + kWalk +
+  const std::string command = "cd '" + work.path + "' && '" + SWARMANOID_ARGOS3_RESET_TWICE + "' '" + file +
                               "' 11 22 walk.txt > log 2>&1";
   const int status = std::system(command.c_str());
   const std::string log = ReadFile(work.path + "/log");
@@ -343,10 +346,109 @@ TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh r
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
   CHECK_THAT(log, ContainsSubstring("OK"));
+  return log;
+}
+
+TEST_CASE("ARGoS3 layer: an embedding program's Reset(seed) run equals a fresh run of that seed") {
+  const std::string log = ResetTwice(kWalk);
+  INFO(log);
   // Each run went to the loop functions' end (200 ticks) and wrote its file from the start.
   CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 200\n"));
   CHECK_THAT(log, ContainsSubstring("clock 200\nfb0 "));
   CHECK_THAT(log, ContainsSubstring("# tick\ton_black\tturns\n1\t"));
+}
+
+TEST_CASE("ARGoS3 layer: a controller's <params> naming a file of the working folder reads it from there") {
+  TempFolder out;
+  const std::string xml =
+      "<?xml version=\"1.0\" ?>\n<argos-configuration>\n"
+      "<framework><experiment length=\"1\" ticks_per_second=\"10\" random_seed=\"1\" /></framework>\n"
+      "<controllers>\n<test_walker_controller id=\"w\" library=\"build/controllers/test_walker/libtest_walker\">\n"
+      "<actuators><differential_steering implementation=\"default\" /><leds implementation=\"default\" /></actuators>\n"
+      "<sensors><footbot_proximity implementation=\"default\" /><footbot_motor_ground implementation=\"default\" /></sensors>\n"
+      "<params threshold=\"0.1\" output=\"mine.txt\"><table file=\"build/controllers/test_walker/libtest_walker.so\" /></params>\n"
+      "</test_walker_controller>\n</controllers>\n"
+      "<arena size=\"2,2,1\" center=\"0,0,0.5\"><floor id=\"floor\" source=\"loop_functions\" />\n"
+      "<foot-bot id=\"f\"><body position=\"0,0,0\" orientation=\"0,0,0\" /><controller config=\"w\" /></foot-bot>\n"
+      "</arena>\n<physics_engines><dynamics2d id=\"d\" /></physics_engines>\n</argos-configuration>\n";
+  ConfigDocument doc = ConfigDocument::Parse(xml, "inputs.argos");
+  sim::Argos3Translation translation;
+  auto simulation = LoadArgos3(doc, out.path, &translation);
+  std::string notices;
+  for (const auto& n : translation.notices) notices += n + "\n";
+  CHECK_THAT(notices, ContainsSubstring("inputs.argos:8: <table> attribute 'file': names a file of the working folder: read from /"));
+  const ConfigNode params = doc.Root().RequiredChild("controllers").Children()[0].RequiredChild("params");
+  const std::string file = params.RequiredChild("table").GetText("file");
+  CHECK(fs::path(file).is_absolute());
+  CHECK(fs::exists(file));
+  // A name that is no file of the working folder stays as it is (an output, say).
+  CHECK(params.GetText("output") == "mine.txt");
+  CHECK(params.GetText("threshold") == "0.1");
+}
+
+const std::string kPlace = std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/experiments/place.argos";
+
+// place.argos's end: every robot's pose, and its loop functions' file.
+std::string RunPlace(const std::string& out, const std::string& override_a = "", const std::string& override_b = "") {
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  for (const std::string& o : {override_a, override_b})
+    if (!o.empty()) doc.ApplyOverride(o);
+  auto simulation = LoadArgos3(doc, out);
+  simulation->Run();
+  simulation->Finish();
+  std::ostringstream poses;
+  poses.precision(17);
+  for (const auto* robot : simulation->GetSpace().Robots())
+    poses << robot->Id() << " " << robot->body.position.x() << " " << robot->body.position.y() << "\n";
+  return poses.str() + ReadFile(out + "/walk.txt");
+}
+
+TEST_CASE("ARGoS3 layer: loop functions add robots made with new (AddEntity), which run with their controllers") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  auto simulation = LoadArgos3(doc, out.path);
+  const sim::Space& space = simulation->GetSpace();
+  REQUIRE(space.Robots().size() == 10);  // the file's two, then the eight added
+  std::vector<math::Vector3> start;
+  for (std::size_t i = 0; i < 10; ++i) {
+    const sim::Entity& robot = *space.Robots()[i];
+    CHECK(robot.Id() == (i < 2 ? "fb" + std::to_string(i) : "added" + std::to_string(i - 2)));
+    CHECK(robot.controllable->host);
+    // MoveEntity placed each inside the walls, clear of every other body.
+    CHECK(std::abs(robot.body.position.x()) <= 0.8);
+    CHECK(std::abs(robot.body.position.y()) <= 0.8);
+    CHECK_FALSE(space.ShapeOverlaps(robot.body.shape, robot.body.position.head<2>(), robot.body.yaw,
+                                    static_cast<std::uint32_t>(robot.Index()), nullptr));
+    start.push_back(robot.body.position);
+  }
+  simulation->Run();
+  CHECK(simulation->Tick() == 100);
+  for (std::size_t i = 2; i < 10; ++i) CHECK((space.Robots()[i]->body.position - start[i]).norm() > 0.05);
+  simulation->Finish();
+  const std::string walk = ReadFile(out.path + "/walk.txt");
+  CHECK(std::count(walk.begin(), walk.end(), '\n') == 101);
+}
+
+TEST_CASE("ARGoS3 layer: robots the loop functions add are placed and run the same for any thread count") {
+  TempFolder a, b, c;
+  const std::string one = RunPlace(a.path);
+  CHECK(one == RunPlace(b.path, "framework/system@threads=2"));
+  CHECK(one != RunPlace(c.path, "framework/experiment@random_seed=8"));
+}
+
+TEST_CASE("ARGoS3 layer: AddEntity during the run is an error naming the entity and where to add it") {
+  TempFolder out;
+  ConfigDocument doc = ConfigDocument::LoadFile(kPlace);
+  doc.ApplyOverride("loop_functions/place@late=true");
+  auto simulation = LoadArgos3(doc, out.path);
+  CHECK_THROWS_WITH(simulation->Run(), ContainsSubstring("AddEntity(too_late)") &&
+                                           ContainsSubstring("in the loop functions' Init here, before the first tick"));
+}
+
+TEST_CASE("ARGoS3 layer: an embedding program's Reset keeps the robots its loop functions added") {
+  const std::string log = ResetTwice(kPlace);
+  INFO(log);
+  CHECK_THAT(log, ContainsSubstring("== seed 22 after Reset\nclock 100\nadded0 "));
 }
 
 }  // namespace
