@@ -67,6 +67,11 @@ class CCI_Behavior : public FSM {
   virtual std::string ParameterPrefix() const { return {}; }
   // What it saw and decided in its last step, for scripts (its public getters, by name).
   virtual void Report(BehaviorReport& report) const { (void)report; }
+  // Its state machine, when it has states, then those of the sub-behaviors it steps that have
+  // states (composites override this): what CCI_Controller::CurrentStates reports.
+  virtual void Machines(std::vector<const FSM*>& out) const {
+    if (HasStates()) out.push_back(this);
+  }
 
   // The plugin registry it was made from (BehaviorRegistry::Create, the behavior controller),
   // where it finds behaviors and utilities by name; InitChild hands it on to sub-behaviors.

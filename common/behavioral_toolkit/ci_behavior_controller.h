@@ -61,6 +61,13 @@ class CCI_BehaviorController : public CCI_Controller {
   void Reset() override {
     if (root_) root_->Reset();
   }
+  // The state of every machine in the behavior tree, the root's first.
+  void CurrentStates(std::vector<MachineState>& out) const override {
+    if (!root_) return;
+    std::vector<const FSM*> machines;
+    root_->Machines(machines);
+    for (const FSM* m : machines) out.push_back({m->Name(), m->GetStateName()});
+  }
   void Destroy() override {
     if (root_) root_->Destroy();
   }

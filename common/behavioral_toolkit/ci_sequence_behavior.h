@@ -36,6 +36,10 @@ class CCI_SequenceBehavior : public CCI_Behavior<TState> {
   void Destroy() override {
     for (auto& child : children_) child->Destroy();
   }
+  void Machines(std::vector<const FSM*>& out) const override {
+    Behavior::Machines(out);
+    for (const auto& child : children_) child->Machines(out);
+  }
   std::vector<ParameterSpec> Parameters() const override {
     std::vector<ParameterSpec> specs;
     for (const auto& child : children_) AppendParameters(specs, child->Parameters());

@@ -57,6 +57,14 @@ class CCI_Controller : public Plugin {
   };
   // Controllers built from state machines append here; the host drains it after each tick.
   std::vector<StateChange>& StateChanges() { return state_changes_; }
+  // The state each of its state machines is in now, appended to `out`: what a viewer shows of a
+  // robot before its first transition (the browser viewer's FSM colours and population plot).
+  // Behavior controllers report their behaviors' machines; the default reports none, and the
+  // robot's state is then known from its first transition on.
+  struct MachineState {
+    std::string machine, state;
+  };
+  virtual void CurrentStates(std::vector<MachineState>& out) const { (void)out; }
 
   // For hosts (ControllerHost, in the simulator and the robot runtime): wire the controller to
   // its robot.

@@ -17,8 +17,9 @@
 namespace swarmanoid {
 
 // Bumped whenever a header that plugins compile against changes incompatibly (2: behaviors,
-// utilities and media became plugin kinds; controllers are hosted by ControllerHost).
-inline constexpr int kPluginAbiVersion = 2;
+// utilities and media became plugin kinds; controllers are hosted by ControllerHost; 3:
+// controllers and behaviors report their state machines' current states).
+inline constexpr int kPluginAbiVersion = 3;
 
 // The root of every plugin object, so that one factory type serves every kind.
 class Plugin {

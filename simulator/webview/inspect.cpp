@@ -234,13 +234,26 @@ void DrawPerception(const sim::Simulation& s, const sim::Entity& e, Overlay& o) 
 }  // namespace
 
 void RobotNotes::Reset(const sim::Simulation& simulation) {
-  const std::size_t robots = simulation.GetSpace().Robots().size();
-  fsm_.assign(robots, {});
-  transitions_.assign(robots, {});
+  const auto& robots = simulation.GetSpace().Robots();
+  fsm_.assign(robots.size(), {});
+  transitions_.assign(robots.size(), {});
   population_.clear();
   labels_.clear();
   label_ids_.clear();
   changed_.clear();
+  // Each robot's machines are where its controller says they are (a behavior controller's: its
+  // behaviors' start states), so that a robot counts in its state from tick 0, not only from its
+  // first transition. Transitions keep them up to date from then on.
+  std::vector<CCI_Controller::MachineState> states;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    const auto& part = robots[r]->controllable;
+    if (!part || !part->host) continue;
+    states.clear();
+    part->host->Controller().CurrentStates(states);
+    for (const auto& m : states)
+      if (fsm_[r].try_emplace(m.machine, m.state).second) ++population_[m.machine + ":" + m.state];
+    if (!states.empty()) changed_.push_back(r);
+  }
   std::lock_guard lock(log_mutex_);
   logs_.clear();
 }
@@ -249,8 +262,8 @@ void RobotNotes::Note(const sim::Simulation& s) {
   for (const auto& c : s.StateChanges()) {
     if (c.robot >= fsm_.size()) continue;
     auto [it, added] = fsm_[c.robot].try_emplace(c.change.machine, c.change.to);
-    // A robot counts in the population from its first transition (its state before it is the
-    // transition's `from`, unknown until then).
+    // A machine its controller did not report at the start (Reset) counts from its first
+    // transition (its state before it is the transition's `from`, unknown until then).
     if (!added) {
       auto old = population_.find(c.change.machine + ":" + it->second);
       if (old != population_.end() && old->second > 0 && --old->second == 0) population_.erase(old);

@@ -31,6 +31,8 @@ class RobotNotes {
     std::uint64_t tick;
     std::string machine, from, to, label;
   };
+  // Starts over for a run at tick 0: each robot's machines in the states its controller reports
+  // (CCI_Controller::CurrentStates), the rest unknown until their first transition.
   void Reset(const sim::Simulation& simulation);
   // The tick's FSM changes (Simulation::StateChanges).
   void Note(const sim::Simulation& simulation);

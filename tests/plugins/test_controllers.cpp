@@ -4,13 +4,17 @@
 //                             throw_at = 0).
 //   test_chatty_controller: logs "step N" every tick and flips an FSM "mood" between calm and
 //                           busy every two ticks (from calm to busy at ticks 2, 6, 10...).
+//   test_moody_controller: a foot-bot behavior controller whose behavior "mood" starts calm and
+//                          turns busy at tick `busy_at` (3).
 #include <new>
 #include <stdexcept>
 
+#include "common/behavioral_toolkit/ci_behavior_controller.h"
 #include "common/control_interface/ci_controller.h"
 #include "common/control_interface/ci_differential_steering_actuator.h"
 #include "common/control_interface/ci_leds_actuator.h"
 #include "common/logging/log.h"
+#include "common/robots/footbot/ci_footbot_state.h"
 
 namespace {
 
@@ -68,8 +72,35 @@ class ChattyController : public CCI_Controller {
   }
 };
 
+class Mood : public CCI_Behavior<CCI_FootBotState> {
+ public:
+  Mood() : CCI_Behavior("mood") {
+    AddState(0, "calm").AddTransition("tired", 1);
+    AddState(1, "busy");
+    SetStartState(0);
+  }
+  void Init(const ConfigNode& params) override { busy_at_ = params.Get<std::uint64_t>("busy_at", 3); }
+  void Step(CCI_FootBotState& state) override {
+    Bind(state);
+    if (state.Tick() >= busy_at_) Input("tired");
+  }
+  std::vector<ParameterSpec> Parameters() const override { return {{"busy_at", "int", "3", "ticks", ""}}; }
+
+ private:
+  std::uint64_t busy_at_ = 3;
+};
+
+class MoodyController : public CCI_BehaviorController<CCI_FootBotState> {
+ protected:
+  std::unique_ptr<Behavior> CreateRootBehavior(const ConfigNode&) override { return std::make_unique<Mood>(); }
+};
+
 }  // namespace
 
+SWARMANOID_REGISTER_CONTROLLER(MoodyController,
+                               {.name = "test_moody_controller",
+                                .short_description = "Test: a behavior \"mood\", calm, then busy from tick busy_at",
+                                .parameters = {{"busy_at", "int", "3", "ticks", ""}}})
 SWARMANOID_REGISTER_CONTROLLER(ChattyController,
                                {.name = "test_chatty_controller",
                                 .short_description = "Test: logs every tick, flips an FSM every two"})

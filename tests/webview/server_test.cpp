@@ -306,6 +306,41 @@ TEST_CASE("the inspector shows a selected robot's readings, actuators, parameter
   CHECK_THAT(later.data, ContainsSubstring("\"population\":{\"mood:calm\":1}"));
 }
 
+TEST_CASE("robots count in their FSM's start state from tick 0, before any transition", "[webview]") {
+  const std::string controllers = R"(<controllers>
+  <test_moody_controller id="wc" library="libtest_controllers"><params busy_at="3"/></test_moody_controller>
+</controllers>)";
+  LiveRun run(Experiment(controllers), true);
+  Client page(run.server.Port());
+  // The robots' indices in the scene's list of entities, which FSM messages use.
+  const std::string scene = page.Text("\"scene\"").data;
+  std::string calm;
+  std::size_t index = 0;
+  for (auto at = scene.find("{\"id\":"); at != std::string::npos; at = scene.find("{\"id\":", at + 1), ++index)
+    if (scene.compare(at, 9, "{\"id\":\"fb") == 0) calm += (calm.empty() ? "" : ",") + std::to_string(index) + ",0";
+  // Every robot is calm at tick 0.
+  const Message start = page.Text("\"type\":\"fsm\"");
+  CHECK_THAT(start.data, ContainsSubstring("\"labels\":[\"mood:calm\"]"));
+  CHECK_THAT(start.data, ContainsSubstring("\"changed\":[" + calm + "]"));
+  CHECK_THAT(start.data, ContainsSubstring("\"population\":{\"mood:calm\":3}"));
+  page.Until(PausedAt(0));
+  page.Send("select fb1");
+  CHECK_THAT(page.Text("\"id\":\"fb1\"").data, ContainsSubstring("\"fsm\":{\"mood\":\"calm\"}"));
+  // At tick 3 all turn busy: the calm ones leave the population as the busy ones enter it.
+  page.Send("run 3");
+  const Message busy = page.Until([](const Message& m) {
+    return !m.binary && m.data.find("\"type\":\"fsm\"") != std::string::npos && m.data.find("mood:busy") != std::string::npos;
+  });
+  CHECK_THAT(busy.data, ContainsSubstring("\"population\":{\"mood:busy\":3}"));
+  // A reset starts them calm again.
+  page.Until(PausedAt(3));
+  page.Send("reset");
+  const Message again = page.Until([](const Message& m) {
+    return !m.binary && m.data.find("\"type\":\"fsm\"") != std::string::npos && m.data.find("mood:calm\":3") != std::string::npos;
+  });
+  CHECK_THAT(again.data, ContainsSubstring("\"population\":{\"mood:calm\":3}"));
+}
+
 // One HTTP request, the status and body of the answer.
 std::pair<int, std::string> Get(std::uint16_t port, const std::string& target, http::verb verb = http::verb::get) {
   asio::io_context ioc;

@@ -34,6 +34,12 @@ class AssembleAndMove : public PrefixedBehavior {
   void Reset() override;
   void Destroy() override;
   std::vector<ParameterSpec> Parameters() const override;
+  // Its own, then assembling's and the mover's (the one its strategy steps).
+  void Machines(std::vector<const FSM*>& out) const override {
+    PrefixedBehavior::Machines(out);
+    assemble_.Machines(out);
+    (strategy_ == PushPull::Mode::kPush ? static_cast<const PushPull&>(push_) : pull_).Machines(out);
+  }
 
   void SetStrategy(PushPull::Mode mode) { strategy_ = mode; }
   PushPull::Mode Strategy() const { return strategy_; }

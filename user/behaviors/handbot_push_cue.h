@@ -51,6 +51,11 @@ class HandBotPushCue : public HandBotBehavior {
   void Step(CCI_HandBotState& state) override;
   void Reset() override;
   std::vector<ParameterSpec> Parameters() const override;
+  // Its own, then the slots' it steps.
+  void Machines(std::vector<const FSM*>& out) const override {
+    HandBotBehavior::Machines(out);
+    slots_.Machines(out);
+  }
 
   void SetThreshold(double threshold) { threshold_ = threshold; }
   void SetHoldTicks(std::uint64_t ticks) { hold_ticks_ = ticks; }

@@ -110,6 +110,40 @@ class TestBehaviorController : public CCI_BehaviorController<CCI_FootBotState> {
   }
 };
 
+// A machine that starts calm and flips between calm and busy at each step.
+class Moody : public Behavior {
+ public:
+  explicit Moody(std::string name) : Behavior(std::move(name)) {
+    AddState(0, "calm").AddTransition("flip", 1);
+    AddState(1, "busy").AddTransition("flip", 0);
+    SetStartState(0);
+  }
+  void Step(CCI_FootBotState& state) override {
+    Bind(state);
+    Input("flip");
+  }
+};
+
+// A sequence (no states of its own) of two machines around a behavior without states.
+class MoodyController : public CCI_BehaviorController<CCI_FootBotState> {
+ protected:
+  std::unique_ptr<Behavior> CreateRootBehavior(const ConfigNode&) override {
+    auto seq = std::make_unique<CCI_SequenceBehavior<CCI_FootBotState>>("sequence");
+    seq->Add(std::make_unique<Moody>("mood"));
+    seq->Add(std::make_unique<WritesWheelsOnly>());
+    seq->Add(std::make_unique<Moody>("gait"));
+    return seq;
+  }
+};
+
+std::vector<std::string> StatesOf(const CCI_Controller& controller) {
+  std::vector<CCI_Controller::MachineState> states;
+  controller.CurrentStates(states);
+  std::vector<std::string> out;
+  for (const auto& s : states) out.push_back(s.machine + ":" + s.state);
+  return out;
+}
+
 ConfigDocument Params(const std::string& attributes) {
   return ConfigDocument::Parse("<controller>\n  <params " + attributes + " />\n</controller>",
                                "test.argos");
@@ -270,4 +304,26 @@ TEST_CASE("behavior controller: behavior errors carry the behavior chain", "[beh
 TEST_CASE("behavior controller: stepping before Init is our bug", "[behavior_controller]") {
   TestBehaviorController controller;
   CHECK_THROWS_AS(controller.ControlStep(), LogicError);
+}
+
+TEST_CASE("behavior controller: reports the current state of every machine in its behaviors", "[behavior_controller]") {
+  Rig rig;
+  MoodyController controller;
+  rig.WireInto(controller);
+  auto doc = Params("");
+  controller.Init(doc.Root().RequiredChild("params"));
+  // Before any step: the start states, which no transition has reported.
+  CHECK(StatesOf(controller) == std::vector<std::string>{"mood:calm", "gait:calm"});
+  CHECK(controller.StateChanges().empty());
+  controller.ControlStep();
+  CHECK(StatesOf(controller) == std::vector<std::string>{"mood:busy", "gait:busy"});
+  CHECK(controller.StateChanges().size() == 2);
+  controller.Reset();
+  CHECK(StatesOf(controller) == std::vector<std::string>{"mood:calm", "gait:calm"});
+
+  // A root without states reports none.
+  TestBehaviorController stateless;
+  rig.WireInto(stateless);
+  stateless.Init(doc.Root().RequiredChild("params"));
+  CHECK(StatesOf(stateless).empty());
 }

@@ -12,4 +12,4 @@
 #define ARGOS_SWARMANOID_COMPAT 1
 // The plugin ABI the libraries built against these headers carry (swarmanoid's
 // kPluginAbiVersion; the layer's build checks that both agree).
-#define ARGOS_SWARMANOID_PLUGIN_ABI 2
+#define ARGOS_SWARMANOID_PLUGIN_ABI 3
