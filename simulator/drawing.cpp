@@ -1,6 +1,10 @@
 #include "simulator/drawing.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "simulator/entity.h"
+#include "simulator/space.h"
 
 namespace swarmanoid::sim {
 namespace {
@@ -71,6 +75,25 @@ void DrawBodyShape(Canvas& canvas, const Entity& entity) {
   else
     canvas.Cylinder(f, {0, 0, 0}, s.radius, s.height, kUnknown);
   canvas.Leds(entity, f, 0.013);
+}
+
+bool SampleFloor(const Space& space, FloorImage& image) {
+  const FloorPart* part = space.Floor();
+  if (!part) return false;
+  const math::Vector2 lo = space.ArenaMin(), hi = space.ArenaMax(), size = hi - lo;
+  image.columns = std::clamp(static_cast<int>(std::ceil(size.x() * 100)), 1, kMaxFloorCells);
+  image.rows = std::clamp(static_cast<int>(std::ceil(size.y() * 100)), 1, kMaxFloorCells);
+  image.rgb.resize(static_cast<std::size_t>(image.columns) * image.rows * 3);
+  std::size_t i = 0;
+  for (int r = 0; r < image.rows; ++r)
+    for (int c = 0; c < image.columns; ++c) {
+      const math::Vector2 at(lo.x() + (c + 0.5) * size.x() / image.columns, lo.y() + (r + 0.5) * size.y() / image.rows);
+      const Color color = part->ColorAt(at);
+      image.rgb[i++] = color.r;
+      image.rgb[i++] = color.g;
+      image.rgb[i++] = color.b;
+    }
+  return true;
 }
 
 }  // namespace swarmanoid::sim

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -21,6 +22,7 @@
 namespace swarmanoid::sim {
 
 class Entity;
+class Space;
 struct GripperLinkPart;
 
 struct Rgba {
@@ -85,6 +87,19 @@ class Canvas {
 
 // How an entity whose type has no drawing looks: its body shape in grey, with its LEDs.
 void DrawBodyShape(Canvas& canvas, const Entity& entity);
+
+// The arena floor's colours (the <floor> entity's colour function), as every viewer draws them:
+// sampled at the centres of cells of about a centimetre, at most kMaxFloorCells a side, row by
+// row from the arena's minimum corner (row 0 at its lowest y, x along a row).
+inline constexpr int kMaxFloorCells = 512;
+struct FloorImage {
+  int columns = 0, rows = 0;      // cells
+  std::vector<std::uint8_t> rgb;  // rows * columns * 3
+  bool operator==(const FloorImage&) const = default;
+};
+// Samples the space's floor into `image` (its memory reused). False, and `image` left alone,
+// when the arena has no <floor> entity: a viewer then draws its own plain floor.
+bool SampleFloor(const Space& space, FloorImage& image);
 
 // How the entities of one type look. Registered under the entity type's name.
 class EntityDrawing : public Plugin {

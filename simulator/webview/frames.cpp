@@ -40,8 +40,32 @@ struct Reader {
   }
 };
 
-// Rounded to 0.1 mm (or 1e-4 of a unit quaternion): the same look gives the same bytes.
-float Round(double v) { return static_cast<float>(std::round(v * 1e4) / 1e4); }
+// Base 64 (RFC 4648, with padding): how JSON carries bytes.
+std::string Base64(const std::vector<std::uint8_t>& bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t v = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
+    for (int shift : {18, 12, 6, 0}) out += kDigits[(v >> shift) & 63];
+  }
+  if (const std::size_t left = bytes.size() - i; left > 0) {
+    const std::uint32_t v = (bytes[i] << 16) | (left == 2 ? bytes[i + 1] << 8 : 0);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += left == 2 ? kDigits[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+// Rounded to 0.1 mm (or 1e-4 of a unit quaternion): the same look gives the same bytes (and
+// -0, what a body tilted by a hair gives, is 0).
+float Round(double v) {
+  const double r = std::round(v * 1e4) / 1e4;
+  return r == 0.0 ? 0.0f : static_cast<float>(r);
+}
 
 }  // namespace
 
@@ -379,6 +403,13 @@ DecodedFrame DecodeFrame(std::string_view bytes, std::size_t max_entities) {
   return f;
 }
 
+std::string FloorJson(const sim::Space& space) {
+  sim::FloorImage image;
+  if (!sim::SampleFloor(space, image)) return "null";
+  return "{\"columns\":" + std::to_string(image.columns) + ",\"rows\":" + std::to_string(image.rows) +
+         ",\"rgb\":\"" + Base64(image.rgb) + "\"}";
+}
+
 std::string SceneJson(const sim::Simulation& s, const std::string& mode, std::uint64_t scene) {
   const auto& space = s.GetSpace();
   auto num = [](double v) {
@@ -391,8 +422,8 @@ std::string SceneJson(const sim::Simulation& s, const std::string& mode, std::ui
                   num(s.TicksPerSecond()) + ",\"max_ticks\":" + std::to_string(s.MaxTicks()) + ",\"arena\":{\"size\":[" +
                   num(space.ArenaSize().x()) + "," + num(space.ArenaSize().y()) + "," + num(space.ArenaSize().z()) +
                   "],\"center\":[" + num(space.ArenaCenter().x()) + "," + num(space.ArenaCenter().y()) + "," +
-                  num(space.ArenaCenter().z()) + "]},\"robots\":" + std::to_string(space.Robots().size()) +
-                  ",\"entities\":[";
+                  num(space.ArenaCenter().z()) + "]},\"floor\":" + FloorJson(space) +
+                  ",\"robots\":" + std::to_string(space.Robots().size()) + ",\"entities\":[";
   bool first = true;
   for (const auto& e : space.Entities()) {
     if (!first) j += ',';

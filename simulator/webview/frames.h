@@ -29,6 +29,7 @@
 
 namespace swarmanoid::sim {
 class Simulation;
+class Space;
 class EntityDrawing;
 }  // namespace swarmanoid::sim
 
@@ -136,9 +137,13 @@ struct DecodedFrame {
 };
 DecodedFrame DecodeFrame(std::string_view bytes, std::size_t max_entities);
 
-// The scene a client needs before frames: the arena, and each entity's id, type, whether it is
-// a robot, as JSON ({"type":"scene", ...}). `mode` is "live" or "replay".
+// The scene a client needs before frames: the arena, its floor (FloorJson), and each entity's
+// id, type, whether it is a robot, as JSON ({"type":"scene", ...}). `mode` is "live" or "replay".
 std::string SceneJson(const sim::Simulation& simulation, const std::string& mode, std::uint64_t scene);
+// The <floor> entity's colours as the page draws them (sim::SampleFloor): {"columns": C,
+// "rows": R, "rgb": base 64 of R rows of C cells of 3 bytes, row 0 at the arena's lowest y};
+// null when the arena has no <floor>, whose plain floor the page draws itself.
+std::string FloorJson(const sim::Space& space);
 
 // Quantization (what EncodeFrame and the page agree on).
 EntityPose QuantizePose(double x, double y, double z, double qx, double qy, double qz, double qw, std::uint32_t look);

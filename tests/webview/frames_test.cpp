@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "common/robots/handbot/ci_handbot_arms_actuator.h"
 #include "integration/harness.h"
 #include "simulator/entity.h"
 #include "simulator/webview/frames.h"
@@ -128,6 +129,74 @@ TEST_CASE("an entity is drawn again only when what its look is drawn from change
   CHECK(maker.Drawn() == 4);
 }
 
+// A hand-bot (its arms moved by its actuator) and an eye-bot: their drawings report what they
+// are drawn from, so that they too are drawn only when it changes, not every tick.
+TEST_CASE("hand-bots and eye-bots are drawn again only when what their looks are drawn from changed", "[webview]") {
+  testing::Experiment e;
+  e.controllers = R"(<controllers>
+    <test_chatty_controller id="hc" library="libtest_controllers"><actuators><handbot_arms/></actuators></test_chatty_controller>
+    <test_chatty_controller id="ec" library="libtest_controllers"/></controllers>)";
+  e.arena_attributes = R"(size="4,4,2" center="0,0,1")";
+  e.arena = R"(<hand-bot id="hb0"><body position="0,0,0"/><controller config="hc"/></hand-bot>
+    <eye-bot id="eb0"><body position="1,1,0"/><controller config="ec"/></eye-bot>)";
+  e.engines = R"(<physics_engines><ode id="ode"><entities type="hand-bot"/></ode>
+    <pointmass3d id="flight"><entities type="eye-bot"/></pointmass3d></physics_engines>)";
+  auto s = testing::Load(e.Text());
+  webview::LookTable looks;
+  webview::SnapshotMaker maker(*s, looks);
+  auto same_as_fresh = [&](const webview::Snapshot& kept) {
+    webview::LookTable fresh_looks;
+    webview::SnapshotMaker fresh(*s, fresh_looks);
+    const auto drawn = fresh.Make(1);
+    for (std::size_t i = 0; i < kept.poses.size(); ++i)
+      if (looks.Get(kept.poses[i].look) != fresh_looks.Get(drawn.poses[i].look)) return false;
+    return true;
+  };
+  maker.Make(1);
+  CHECK(maker.Drawn() == 2);
+  for (int i = 0; i < 3; ++i) s->Step();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 2);
+
+  // The head turns and an arm opens (the actuator moves the joints a little each tick): drawn
+  // while they move, then no more.
+  auto& arms = s->GetSpace().Find("hb0")->controllable->Controller().GetActuator<CCI_HandBotArmsActuator>("handbot_arms");
+  arms.SetHeadRotation(math::Radians(0.3));
+  arms.SetArmsAperture(math::Radians(0.4), math::Radians(0));
+  s->Step();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == 3);
+  for (int i = 0; i < 100; ++i) s->Step();
+  CHECK(same_as_fresh(maker.Make(1)));
+  const auto settled = maker.Drawn();
+  for (int i = 0; i < 3; ++i) s->Step();
+  maker.Make(1);
+  CHECK(maker.Drawn() == settled);
+
+  // The rope holds on the ceiling: its line is in the look.
+  auto* tether = s->GetSpace().Find("hb0")->FindPart<sim::TetherPart>();
+  REQUIRE(tether);
+  tether->attached = true;
+  tether->anchor_m = {0.5, 0.0};
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == settled + 1);
+  tether->anchor_m = {0.5, 0.25};
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == settled + 2);
+  tether->attached = false;
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == settled + 2);  // as it was before
+
+  // The eye-bot's bottom light.
+  sim::Entity& eb = *s->GetSpace().Find("eb0");
+  REQUIRE(eb.leds);
+  eb.leds->leds.front().color = Color::Green();
+  CHECK(same_as_fresh(maker.Make(1)));
+  CHECK(maker.Drawn() == settled + 3);
+  maker.Make(1);
+  CHECK(maker.Drawn() == settled + 3);
+}
+
 TEST_CASE("a frame that does not hold together is refused, not read past its end", "[webview]") {
   auto s = testing::Load(ThreeFootBots());
   webview::LookTable looks;
@@ -150,7 +219,24 @@ TEST_CASE("the scene names every entity", "[webview]") {
   auto s = testing::Load(e.Text());
   const std::string scene = webview::SceneJson(*s, "live", 1);
   CHECK_THAT(scene, ContainsSubstring("{\"id\":\"fb.0\",\"type\":\"foot-bot\",\"robot\":true,\"movable\":true}"));
-  CHECK_THAT(scene, ContainsSubstring("\"arena\":{\"size\":[4,4,1],\"center\":[0,0,0.5]}"));
+  CHECK_THAT(scene, ContainsSubstring("\"arena\":{\"size\":[4,4,1],\"center\":[0,0,0.5]},\"floor\":null,"));
+}
+
+TEST_CASE("the scene carries the floor's colours, a cell a centimetre, row 0 at the lowest y", "[webview]") {
+  testing::Experiment e;
+  // Red where y < 0, blue above: the first half of the rows is red.
+  e.arena += R"(<floor id="f" source="pattern" color="blue"><rectangle center="0,-1" size="4,2" color="red"/></floor>)";
+  auto s = testing::Load(e.Text());
+  const std::string scene = webview::SceneJson(*s, "live", 1);
+  const auto at = scene.find("\"floor\":{\"columns\":400,\"rows\":400,\"rgb\":\"");
+  REQUIRE(at != std::string::npos);
+  const std::string rgb = scene.substr(scene.find("\"rgb\":\"", at) + 7, 400 * 400 * 4);
+  CHECK(scene.substr(scene.find("\"rgb\":\"", at) + 7 + rgb.size(), 2) == "\"}");
+  // Base 64 of 3 bytes is 4 characters: a red cell is "/wAA", a blue one "AAD/".
+  CHECK(rgb.substr(0, 8) == "/wAA/wAA");
+  CHECK(rgb.substr(199 * 400 * 4, 4) == "/wAA");
+  CHECK(rgb.substr(200 * 400 * 4, 4) == "AAD/");
+  CHECK(rgb.substr(rgb.size() - 4) == "AAD/");
 }
 
 }  // namespace

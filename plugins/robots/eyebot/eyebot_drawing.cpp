@@ -8,6 +8,7 @@
 //      (o)     (o)
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "simulator/drawing.h"
 #include "simulator/entity.h"
@@ -62,6 +63,10 @@ class EyeBotDrawing final : public sim::EntityDrawing {
     }
     if (light != Color::Black())
       c.Disc(f, {0, 0, 0.85 * height + 0.001}, 0.2 * radius, sim::ToRgba(light), sim::Shading::kGlow);
+  }
+  // Draw reads nothing besides the body and the LED ring.
+  LookInputs LookInputsOf(const sim::Entity&) const override {
+    return [](std::string&) {};
   }
   bool ReachesCeiling() const override { return true; }
 };

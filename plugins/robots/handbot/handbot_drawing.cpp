@@ -5,6 +5,8 @@
 //        left arm  \   / right      forward, pi/2 = sideways); a gripper at each end; the
 //                   [H]             rope goes up to the ceiling while the magnet holds
 //                  [body]
+#include <string>
+
 #include "plugins/robots/handbot/handbot_entity.h"
 #include "simulator/drawing.h"
 #include "simulator/entity.h"
@@ -57,6 +59,30 @@ class HandBotDrawing final : public sim::EntityDrawing {
       const Vector3 top = f.origin + f.rotation * Vector3(0, 0, sz);
       c.WorldLine(top, {tether->anchor_m.x(), tether->anchor_m.y(), c.CeilingZ()}, {150, 110, 60, 255}, 2.0f);
     }
+  }
+  // Draw reads, besides the body and the LED ring: the gripping ring's size, the joints (head,
+  // arm apertures, jaws), and the rope: whether it holds and, since its line runs to the ceiling
+  // in the world, where the magnet is and where the body is while it holds.
+  LookInputs LookInputsOf(const sim::Entity& e) const override {
+    const auto* ring = e.FindPart<sim::GrippingRingPart>();
+    const auto* joints = e.FindPart<JointsPart>();
+    const auto* tether = e.FindPart<sim::TetherPart>();
+    return [ring, joints, tether, &e](std::string& d) {
+      auto put = [&d](double v) { d.append(reinterpret_cast<const char*>(&v), sizeof v); };
+      if (ring)
+        for (double v : {ring->radius_m, ring->z_bottom_m, ring->z_top_m}) put(v);
+      if (joints)
+        for (double v : {joints->head_rotation.Value(), joints->aperture[0].Value(), joints->aperture[1].Value(),
+                         joints->gripper_aperture[0].Value(), joints->gripper_aperture[1].Value()})
+          put(v);
+      const bool holds = tether && tether->attached;
+      d += static_cast<char>(holds);
+      if (holds)
+        for (double v : {tether->anchor_m.x(), tether->anchor_m.y(), e.body.position.x(), e.body.position.y(),
+                         e.body.position.z(), e.body.orientation.x(), e.body.orientation.y(), e.body.orientation.z(),
+                         e.body.orientation.w()})
+          put(v);
+    };
   }
   bool ReachesCeiling() const override { return true; }
 };

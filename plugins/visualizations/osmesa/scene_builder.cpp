@@ -135,8 +135,7 @@ void SceneBuilder::BuildFloor(Scene& scene) {
   floor.min = {static_cast<float>(lo.x()), static_cast<float>(lo.y())};
   floor.max = {static_cast<float>(hi.x()), static_cast<float>(hi.y())};
   floor.z = static_cast<float>(floor_z_);
-  const sim::FloorPart* part = space.Floor();
-  if (!part) {
+  if (!space.Floor()) {
     // A plain floor: one cell of the floor colour, set once.
     if (floor.rgb.empty()) {
       floor.columns = floor.rows = 1;
@@ -145,28 +144,15 @@ void SceneBuilder::BuildFloor(Scene& scene) {
     }
     return;
   }
-  // The <floor> entity's colour function, sampled at the centre of cells of about a centimetre
-  // (at most kMaxFloorCells a side), once per tick: loop functions may change it between ticks.
-  constexpr int kMaxFloorCells = 512;
+  // The <floor> entity's colours (sim::SampleFloor), once per tick: loop functions may change
+  // its function between ticks.
   if (floor_tick_ == simulation_.Tick() && !floor.rgb.empty()) return;
   floor_tick_ = simulation_.Tick();
-  const math::Vector2 size = hi - lo;
-  const int columns = std::clamp(static_cast<int>(std::ceil(size.x() * 100)), 1, kMaxFloorCells);
-  const int rows = std::clamp(static_cast<int>(std::ceil(size.y() * 100)), 1, kMaxFloorCells);
-  floor_cells_.resize(static_cast<std::size_t>(columns) * rows * 3);
-  std::size_t i = 0;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < columns; ++c) {
-      const math::Vector2 at(lo.x() + (c + 0.5) * size.x() / columns, lo.y() + (r + 0.5) * size.y() / rows);
-      const Color color = part->ColorAt(at);
-      floor_cells_[i++] = color.r;
-      floor_cells_[i++] = color.g;
-      floor_cells_[i++] = color.b;
-    }
-  if (columns != floor.columns || rows != floor.rows || floor_cells_ != floor.rgb) {
-    floor.columns = columns;
-    floor.rows = rows;
-    floor.rgb.swap(floor_cells_);
+  sim::SampleFloor(space, floor_cells_);
+  if (floor_cells_.columns != floor.columns || floor_cells_.rows != floor.rows || floor_cells_.rgb != floor.rgb) {
+    floor.columns = floor_cells_.columns;
+    floor.rows = floor_cells_.rows;
+    floor.rgb.swap(floor_cells_.rgb);
     floor.version = ++floor_version_;
   }
 }

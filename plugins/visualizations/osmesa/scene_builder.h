@@ -106,7 +106,7 @@ class SceneBuilder final : public sim::Canvas {
   double floor_z_ = 0, ceiling_z_ = 1;
   std::uint64_t floor_version_ = 0;
   std::uint64_t floor_tick_ = ~std::uint64_t{0};  // when the floor was last sampled
-  std::vector<std::uint8_t> floor_cells_;         // scratch for sampling
+  sim::FloorImage floor_cells_;                   // scratch for sampling
 };
 
 
