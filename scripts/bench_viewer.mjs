@@ -138,9 +138,17 @@ if (only.includes('page')) {
     const page = await browser.newPage();
     await page.goto(`http://${host}/`);
     await page.waitForFunction(() => window.viewer.poses.length > 0, { timeout: 60000 });
-    await sleep(8000);
-    const fps = await page.evaluate(() => window.viewer.fps);
-    console.log(`N=${n}: ${fps.toFixed(1)} frames/s (1280x720, the robots moving at real time)`);
+    // Three one-second windows after the page settled; the median.
+    await sleep(6000);
+    const samples = [];
+    for (let k = 0; k < 3; k++) {
+      await sleep(1100);
+      samples.push(await page.evaluate(() => ({ fps: window.viewer.fps, ...window.viewer.timing })));
+    }
+    const m = samples.sort((a, b) => a.fps - b.fps)[1];
+    console.log(`N=${n}: ${m.fps.toFixed(1)} frames/s (1280x720, the robots moving at real time; ` +
+      `${samples.map((x) => x.fps.toFixed(1)).join(' ')}); per frame: render call ${m.render_ms.toFixed(1)} ms, ` +
+      `${m.rebuilds_per_s.toFixed(1)} rebuilds/s of ${m.rebuild_ms.toFixed(1)} ms`);
     await browser.close();
     await stop(child);
   }

@@ -17,6 +17,8 @@ scene.background = new THREE.Color(0x2a2d33);
 const camera = new THREE.PerspectiveCamera(45, innerWidth / innerHeight, 0.01, 2000);
 camera.up.set(0, 0, 1);
 const controls = new OrbitControls(camera, renderer.domElement);
+// What is drawn depends on the view (what it shows, how large robots are): moving it redraws.
+controls.addEventListener('change', () => { state.dirty = true; });
 scene.add(new THREE.HemisphereLight(0xffffff, 0x444455, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.4);
 sun.position.set(3, -4, 8);
@@ -34,9 +36,11 @@ const unit = {
   [KIND_CYLINDER]: new THREE.CylinderGeometry(1, 1, 1, 16),
   [KIND_SPHERE]: new THREE.SphereGeometry(1, 8, 6),
 };
-const litMaterial = new THREE.MeshLambertMaterial();
-const glowMaterial = new THREE.MeshBasicMaterial();
-const haloMaterial = new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.35, blending: THREE.AdditiveBlending, depthWrite: false });
+const litMaterial = new THREE.MeshLambertMaterial({ vertexColors: true });
+const glowMaterial = new THREE.MeshBasicMaterial({ vertexColors: true });
+const haloMaterial = new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.35, blending: THREE.AdditiveBlending, depthWrite: false });
+const materials = [litMaterial, glowMaterial, haloMaterial];
+const markMaterial = new THREE.MeshBasicMaterial();
 
 // --- what the server said ---
 const state = {
@@ -79,7 +83,60 @@ function parseLook(view, at) {
     solids.push({ kind: drawn, line: kind === KIND_LINE, shading, color, matrix: m, size: Math.max(...s.map(Math.abs)),
                   a: c, b: new THREE.Vector3(s[0], s[1], s[2]) });
   }
-  return solids;
+  return lookOf(solids);
+}
+
+// A look, drawn as one merged geometry per material (lit, glow, halo), each instanced once per
+// entity that has the look: an entity is one instance, not one per solid (software WebGL pays
+// for every instance). Also what a robot a few pixels wide is drawn as: a dot of its extent
+// (m) in its main colour (its most frequent lit LED colour, else its largest solid's).
+const LED_OFF = [46, 46, 50];
+function lookOf(solids) {
+  const parts = [];
+  for (let shading = 0; shading < 3; shading++) {
+    const mine = solids.filter((x) => !x.line && x.shading === shading);
+    if (mine.length) parts.push({ shading, geometry: mergedGeometry(mine) });
+  }
+  let radius = 0.01, largest = null;
+  const glow = new Map();
+  for (const x of solids) {
+    if (x.line) continue;
+    const e = new THREE.Vector3().setFromMatrixPosition(x.matrix);
+    radius = Math.max(radius, Math.hypot(e.x, e.y) + x.size / 2);
+    if (!largest || x.size > largest.size) largest = x;
+    const rgb = [x.color.r, x.color.g, x.color.b].map((v) => Math.round(v * 255));
+    if (x.shading === 1 && x.size < 0.05 && rgb.join() !== LED_OFF.join()) glow.set(x.color.getHexString(), (glow.get(x.color.getHexString()) || 0) + 1);
+  }
+  let main = largest ? largest.color : new THREE.Color(0.7, 0.7, 0.7);
+  if (glow.size) main = new THREE.Color('#' + [...glow.entries()].sort((a, b) => b[1] - a[1])[0][0]);
+  return { solids, parts, lines: solids.filter((x) => x.line), radius, main };
+}
+
+// The solids' unit shapes, moved into the body frame and merged, each vertex in its solid's
+// colour.
+function mergedGeometry(solids) {
+  let vertices = 0, indices = 0;
+  for (const x of solids) { vertices += unit[x.kind].attributes.position.count; indices += unit[x.kind].index.count; }
+  const position = new Float32Array(3 * vertices), normal = new Float32Array(3 * vertices), color = new Float32Array(3 * vertices);
+  const index = new Uint32Array(indices);
+  const v = new THREE.Vector3(), nm = new THREE.Matrix3();
+  let at = 0, ai = 0;
+  for (const x of solids) {
+    const g = unit[x.kind], p = g.attributes.position, n = g.attributes.normal;
+    nm.getNormalMatrix(x.matrix);
+    for (let i = 0; i < g.index.count; i++) index[ai++] = at + g.index.array[i];
+    for (let i = 0; i < p.count; i++, at++) {
+      v.fromBufferAttribute(p, i).applyMatrix4(x.matrix).toArray(position, 3 * at);
+      v.fromBufferAttribute(n, i).applyMatrix3(nm).normalize().toArray(normal, 3 * at);
+      color[3 * at] = x.color.r; color[3 * at + 1] = x.color.g; color[3 * at + 2] = x.color.b;
+    }
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(position, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(normal, 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(color, 3));
+  geometry.setIndex(new THREE.BufferAttribute(index, 1));
+  return geometry;
 }
 
 // A robot's path: a point each time it moved 2 cm; every robot's in swarms of up to 2,000,
@@ -125,25 +182,61 @@ function applyFrame(buffer) {
   if (key) state.key = state.tick;
 }
 
-// --- instanced meshes, refilled when a frame changed something ---
-const meshes = new Map();  // "kind/shading" -> { mesh, owners }
+// --- instanced meshes, refilled when a frame changed something or the view moved ---
+// Per look in use: an instanced mesh per material part, and which entity each instance is.
+const meshes = new Map();  // look id -> { look, parts: [InstancedMesh], owners, capacity, n }
 let lines = null;
-function meshFor(kind, shading, count) {
-  const key = kind + '/' + shading;
-  let m = meshes.get(key);
+function meshesFor(id, look, count) {
+  let m = meshes.get(id);
   if (!m || m.capacity < count) {
-    if (m) { scene.remove(m.mesh); m.mesh.dispose(); }
-    const capacity = Math.max(64, Math.ceil(count * 1.5));
-    const material = shading === 0 ? litMaterial : shading === 1 ? glowMaterial : haloMaterial;
-    const mesh = new THREE.InstancedMesh(unit[kind], material, capacity);
-    mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
-    mesh.setColorAt(0, new THREE.Color());
-    mesh.frustumCulled = false;
-    scene.add(mesh);
-    m = { mesh, capacity, owners: new Int32Array(capacity) };
-    meshes.set(key, m);
+    if (m) for (const mesh of m.parts) { scene.remove(mesh); mesh.dispose(); }
+    const capacity = Math.max(16, Math.ceil(count * 1.5));
+    const parts = look.parts.map((part) => {
+      const mesh = new THREE.InstancedMesh(part.geometry, materials[part.shading], capacity);
+      mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+      mesh.frustumCulled = false;
+      scene.add(mesh);
+      return mesh;
+    });
+    m = { look, parts, owners: new Int32Array(capacity), capacity, n: 0 };
+    meshes.set(id, m);
   }
   return m;
+}
+
+// Robots a few pixels wide: one dot each, in one draw call, sized to the robot (m) in the view.
+const DOT_PIXELS = 6;  // a robot narrower than this on the screen is a dot
+const dotMaterial = new THREE.ShaderMaterial({
+  uniforms: { scale: { value: 1 } },
+  vertexShader: `attribute float extent; attribute vec3 tint; varying vec3 vTint; uniform float scale;
+    void main() { vTint = tint; vec4 mv = modelViewMatrix * vec4(position, 1.0);
+      gl_PointSize = max(2.0, extent * scale / -mv.z); gl_Position = projectionMatrix * mv; }`,
+  fragmentShader: `varying vec3 vTint;
+    void main() { vec2 d = gl_PointCoord - 0.5; if (dot(d, d) > 0.25) discard; gl_FragColor = vec4(vTint, 1.0);
+      #include <colorspace_fragment>
+    }`,
+});
+let dots = null, dotOwners = new Int32Array(0);
+function dotsFor(count) {
+  if (!dots || dots.userData.capacity < count) {
+    if (dots) { scene.remove(dots); dots.geometry.dispose(); }
+    const capacity = Math.max(64, Math.ceil(count * 1.5));
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * capacity), 3).setUsage(THREE.DynamicDrawUsage));
+    g.setAttribute('tint', new THREE.BufferAttribute(new Float32Array(3 * capacity), 3).setUsage(THREE.DynamicDrawUsage));
+    g.setAttribute('extent', new THREE.BufferAttribute(new Float32Array(capacity), 1).setUsage(THREE.DynamicDrawUsage));
+    dots = new THREE.Points(g, dotMaterial);
+    dots.frustumCulled = false;
+    dots.userData.capacity = capacity;
+    dotOwners = new Int32Array(capacity);
+    scene.add(dots);
+  }
+  return dots;
+}
+// Pixels per metre at the point the camera looks at.
+function pixelsPerMetre() {
+  const d = camera.position.distanceTo(controls.target);
+  return renderer.domElement.height / (2 * Math.max(1e-6, d) * Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)));
 }
 
 // A colour per FSM state label, the same on the marks, the legend and the plot.
@@ -158,7 +251,7 @@ function drawFsmMarks() {
   if (!fsmMarks || fsmCapacity < robots.length) {
     if (fsmMarks) { scene.remove(fsmMarks); fsmMarks.dispose(); }
     fsmCapacity = Math.max(64, robots.length * 2);
-    fsmMarks = new THREE.InstancedMesh(markGeometry, glowMaterial, fsmCapacity);
+    fsmMarks = new THREE.InstancedMesh(markGeometry, markMaterial, fsmCapacity);
     fsmMarks.setColorAt(0, new THREE.Color());
     fsmMarks.frustumCulled = false;
     scene.add(fsmMarks);
@@ -182,51 +275,65 @@ const markScale = new THREE.Vector3(0.13, 0.002, 0.13);
 
 const bodyMatrix = new THREE.Matrix4(), tmp = new THREE.Matrix4();
 const vp = new THREE.Vector3(), vq = new THREE.Quaternion(), one = new THREE.Vector3(1, 1, 1);
+const frustum = new THREE.Frustum(), sphere = new THREE.Sphere(), viewProjection = new THREE.Matrix4();
+const linePoints = [], lineColors = [];
 function rebuild() {
-  const entities = state.poses.length;
-  // Many robots: the smallest parts (LEDs, jaws) are left out; they are a pixel wide anyway.
-  const minSize = entities > 3000 ? 0.02 : 0;
+  // What the view shows: entities outside it are left out (software WebGL pays for every
+  // instance); robots too small to show their parts are dots.
+  camera.updateMatrixWorld();
+  frustum.setFromProjectionMatrix(viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse));
+  const ppm = pixelsPerMetre();
+  dotMaterial.uniforms.scale.value = renderer.domElement.height / (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)));
+  for (const m of meshes.values()) m.n = 0;
+  const robots = state.scene ? state.scene.entities : [];
+  const d = dotsFor(state.poses.length);
+  const dp = d.geometry.attributes.position.array, dt = d.geometry.attributes.tint.array, de = d.geometry.attributes.extent.array;
+  let nd = 0;
+  linePoints.length = 0; lineColors.length = 0;
+  const poses = state.poses;
+  // Instances per look first (the meshes' sizes), then their matrices.
   const counts = new Map();
-  for (const pose of state.poses) {
+  for (let index = 0; index < poses.length; index++) {
+    const pose = poses[index];
+    if (pose) counts.set(pose.look, (counts.get(pose.look) || 0) + 1);
+  }
+  for (const [id, count] of counts) {
+    const look = state.looks.get(id);
+    if (look && look.parts.length) meshesFor(id, look, count);
+  }
+  for (let index = 0; index < poses.length; index++) {
+    const pose = poses[index];
     const look = pose && state.looks.get(pose.look);
     if (!look) continue;
-    for (const s of look) {
-      if (s.line || s.size < minSize) continue;
-      const key = s.kind + '/' + s.shading;
-      counts.set(key, (counts.get(key) || 0) + 1);
+    if (!frustum.intersectsSphere(sphere.set(vp.set(pose.p[0], pose.p[1], pose.p[2]), look.radius + 0.5))) continue;
+    if (robots[index] && robots[index].robot && 2 * look.radius * ppm < DOT_PIXELS) {
+      dp[3 * nd] = pose.p[0]; dp[3 * nd + 1] = pose.p[1]; dp[3 * nd + 2] = pose.p[2] + 0.05;
+      dt[3 * nd] = look.main.r; dt[3 * nd + 1] = look.main.g; dt[3 * nd + 2] = look.main.b;
+      de[nd] = 2 * look.radius;
+      dotOwners[nd++] = index;
+      continue;
     }
-  }
-  const used = new Map();
-  for (const [key, count] of counts) {
-    const [kind, shading] = key.split('/').map(Number);
-    used.set(key, { m: meshFor(kind, shading, count), n: 0 });
-  }
-  const linePoints = [], lineColors = [];
-  state.poses.forEach((pose, index) => {
-    const look = pose && state.looks.get(pose.look);
-    if (!look) return;
-    vp.set(pose.p[0], pose.p[1], pose.p[2]); vq.set(pose.q[0], pose.q[1], pose.q[2], pose.q[3]).normalize();
+    vq.set(pose.q[0], pose.q[1], pose.q[2], pose.q[3]).normalize();
     bodyMatrix.compose(vp, vq, one);
-    for (const s of look) {
-      if (s.line) {
-        linePoints.push(s.a.clone().applyMatrix4(bodyMatrix), s.b.clone().applyMatrix4(bodyMatrix));
-        lineColors.push(s.color, s.color);
-        continue;
-      }
-      if (s.size < minSize) continue;
-      const u = used.get(s.kind + '/' + s.shading);
-      tmp.multiplyMatrices(bodyMatrix, s.matrix);
-      u.m.mesh.setMatrixAt(u.n, tmp);
-      u.m.mesh.setColorAt(u.n, s.color);
-      u.m.owners[u.n] = index;
-      u.n++;
+    for (const x of look.lines) {
+      linePoints.push(x.a.clone().applyMatrix4(bodyMatrix), x.b.clone().applyMatrix4(bodyMatrix));
+      lineColors.push(x.color, x.color);
     }
-  });
-  for (const [key, m] of meshes) {
-    const u = used.get(key);
-    m.mesh.count = u ? u.n : 0;
-    m.mesh.instanceMatrix.needsUpdate = true;
-    if (m.mesh.instanceColor) m.mesh.instanceColor.needsUpdate = true;
+    const m = meshes.get(pose.look);
+    if (!m) continue;
+    for (const mesh of m.parts) mesh.setMatrixAt(m.n, bodyMatrix);
+    m.owners[m.n++] = index;
+  }
+  d.geometry.setDrawRange(0, nd);
+  for (const a of ['position', 'tint', 'extent']) d.geometry.attributes[a].needsUpdate = true;
+  // Looks nobody has any more are let go.
+  for (const [id, m] of meshes) {
+    if (!counts.has(id)) {
+      for (const mesh of m.parts) { scene.remove(mesh); mesh.dispose(); }
+      meshes.delete(id);
+      continue;
+    }
+    for (const mesh of m.parts) { mesh.count = m.n; mesh.instanceMatrix.needsUpdate = true; }
   }
   // Trails, and the FSM colour marks under the robots.
   if (state.showTrails) {
@@ -241,18 +348,38 @@ function rebuild() {
   if (linePoints.length) {
     const g = new THREE.BufferGeometry().setFromPoints(linePoints);
     g.setAttribute('color', new THREE.Float32BufferAttribute(lineColors.flatMap((c) => [c.r, c.g, c.b]), 3));
-    lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
+    lines = new THREE.LineSegments(g, lineMaterial);
     scene.add(lines);
   }
   state.dirty = false;
 }
+const lineMaterial = new THREE.LineBasicMaterial({ vertexColors: true });
 
 // --- the arena ---
 let floor = null;
+// The <floor> entity's colours (the scene's "floor": cells of a centimetre, row 0 at the lowest
+// y), unlit and sampled to the nearest cell as in the OSMesa frames; a plain grey without one.
+function floorMaterial(f) {
+  if (!f) return new THREE.MeshLambertMaterial({ color: 0xbfc2c8 });
+  const rgb = Uint8Array.from(atob(f.rgb), (c) => c.charCodeAt(0));
+  const rgba = new Uint8Array(f.columns * f.rows * 4);
+  for (let i = 0, j = 0; i < rgb.length; i += 3, j += 4) {
+    rgba[j] = rgb[i]; rgba[j + 1] = rgb[i + 1]; rgba[j + 2] = rgb[i + 2]; rgba[j + 3] = 255;
+  }
+  const texture = new THREE.DataTexture(rgba, f.columns, f.rows, THREE.RGBAFormat);
+  texture.magFilter = THREE.NearestFilter;
+  texture.minFilter = THREE.NearestFilter;
+  texture.colorSpace = THREE.SRGBColorSpace;
+  texture.needsUpdate = true;
+  return new THREE.MeshBasicMaterial({ map: texture });
+}
 function newScene(s) {
   state.scene = s;
   state.poses = [];
   state.looks.clear();
+  // Look ids start again with a new scene: their meshes go with them.
+  for (const m of meshes.values()) for (const mesh of m.parts) { scene.remove(mesh); mesh.dispose(); }
+  meshes.clear();
   state.trails.clear();
   state.fsm = { labels: [], of: new Map() };
   state.population = [];
@@ -263,13 +390,16 @@ function newScene(s) {
   const [sx, sy] = s.arena.size, [cx, cy, cz] = s.arena.center;
   const z = cz - s.arena.size[2] / 2;
   floor = new THREE.Group();
-  const plane = new THREE.Mesh(new THREE.PlaneGeometry(sx, sy), new THREE.MeshLambertMaterial({ color: 0xbfc2c8 }));
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(sx, sy), floorMaterial(s.floor));
   plane.position.set(cx, cy, z - 0.001);
   floor.add(plane);
-  const grid = new THREE.GridHelper(Math.max(sx, sy), Math.round(Math.max(sx, sy)), 0x8a8d94, 0xa6a9b0);
-  grid.rotation.x = Math.PI / 2;
-  grid.position.set(cx, cy, z);
-  floor.add(grid);
+  // A plain floor gets a grid of metres; a <floor> shows its own colours only.
+  if (!s.floor) {
+    const grid = new THREE.GridHelper(Math.max(sx, sy), Math.round(Math.max(sx, sy)), 0x8a8d94, 0xa6a9b0);
+    grid.rotation.x = Math.PI / 2;
+    grid.position.set(cx, cy, z);
+    floor.add(grid);
+  }
   scene.add(floor);
   floor.userData.z = z;
   topView();
@@ -484,12 +614,23 @@ const raycaster = new THREE.Raycaster();
 function entityAt(clientX, clientY) {
   const r = renderer.domElement.getBoundingClientRect();
   raycaster.setFromCamera(new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1), camera);
-  const hits = raycaster.intersectObjects([...meshes.values()].map((m) => m.mesh), false);
+  const all = [...meshes.values()];
+  const hits = raycaster.intersectObjects(all.flatMap((m) => m.parts.slice(0, m.n ? m.parts.length : 0)), false);
   for (const h of hits) {
-    const m = [...meshes.values()].find((x) => x.mesh === h.object);
-    if (m && h.instanceId !== undefined) return m.owners[h.instanceId];
+    const m = all.find((x) => x.parts.includes(h.object));
+    if (m && h.instanceId !== undefined && h.instanceId < m.n) return m.owners[h.instanceId];
   }
-  return -1;
+  // A robot drawn as a dot: the nearest one within its dot of where the floor was clicked.
+  const p = floorPoint(clientX, clientY);
+  if (!p || !dots) return -1;
+  const pos = dots.geometry.attributes.position.array, extent = dots.geometry.attributes.extent.array;
+  const slack = 3 / pixelsPerMetre();
+  let best = -1, bestD = Infinity;
+  for (let i = 0; i < dots.geometry.drawRange.count; i++) {
+    const dd = Math.hypot(pos[3 * i] - p.x, pos[3 * i + 1] - p.y);
+    if (dd < extent[i] / 2 + slack && dd < bestD) { bestD = dd; best = dotOwners[i]; }
+  }
+  return best;
 }
 function floorPoint(clientX, clientY) {
   const r = renderer.domElement.getBoundingClientRect();
@@ -547,10 +688,15 @@ addEventListener('keydown', (e) => {
 });
 
 // --- the loop: draw every animation frame, count frames per second ---
+// (window.viewer.timing: the mean milliseconds of the last second's rebuilds and render calls,
+// for the benchmark.)
 let fpsWindow = performance.now(), fpsCount = 0;
+const timing = { rebuild: 0, rebuilds: 0, render: 0, renders: 0 };
+state.timing = { rebuild_ms: 0, render_ms: 0, rebuilds_per_s: 0 };
 function animate() {
   requestAnimationFrame(animate);
-  if (state.dirty) rebuild();
+  const t0 = performance.now();
+  if (state.dirty) { rebuild(); timing.rebuild += performance.now() - t0; timing.rebuilds++; }
   if (state.follow && state.scene) {
     const i = state.scene.entities.findIndex((x) => x.id === state.follow);
     const pose = state.poses[i];
@@ -561,9 +707,17 @@ function animate() {
     }
   }
   controls.update();
+  const t1 = performance.now();
   renderer.render(scene, camera);
+  timing.render += performance.now() - t1; timing.renders++;
   fpsCount++;
   const now = performance.now();
-  if (now - fpsWindow >= 1000) { state.fps = fpsCount * 1000 / (now - fpsWindow); fpsWindow = now; fpsCount = 0; }
+  if (now - fpsWindow >= 1000) {
+    state.fps = fpsCount * 1000 / (now - fpsWindow);
+    state.timing = { rebuild_ms: timing.rebuild / Math.max(1, timing.rebuilds), render_ms: timing.render / Math.max(1, timing.renders),
+                     rebuilds_per_s: timing.rebuilds * 1000 / (now - fpsWindow) };
+    timing.rebuild = timing.rebuilds = timing.render = timing.renders = 0;
+    fpsWindow = now; fpsCount = 0;
+  }
 }
 animate();
