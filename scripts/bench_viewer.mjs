@@ -7,7 +7,8 @@
 //   serving   robot-steps/s of `run --ticks T` headless against `run --serve` driven as fast as
 //             possible by one client ("speed 0", "run T"), N = 1000
 //   record    robot-steps/s with and without --record, N = 1000, and the recording's size
-//   page      frames/s the page draws in headless chromium (software WebGL), for each N
+//   page      frames/s the page draws in headless chromium (software WebGL), for each N, of the
+//             whole arena from above and zoomed in on its centre
 import { spawn, spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
@@ -138,17 +139,28 @@ if (only.includes('page')) {
     const page = await browser.newPage();
     await page.goto(`http://${host}/`);
     await page.waitForFunction(() => window.viewer.poses.length > 0, { timeout: 60000 });
-    // Three one-second windows after the page settled; the median.
+    // Three one-second windows after the page settled; the median. First the whole arena from
+    // above (the robots a few pixels wide: dots), then zoomed in on its centre (a few dozen
+    // robots in view, drawn in full).
+    const sample = async (what) => {
+      const samples = [];
+      for (let k = 0; k < 3; k++) {
+        await sleep(1100);
+        samples.push(await page.evaluate(() => ({ fps: window.viewer.fps, ...window.viewer.timing })));
+      }
+      const m = samples.sort((a, b) => a.fps - b.fps)[1];
+      console.log(`N=${n}, ${what}: ${m.fps.toFixed(1)} frames/s (1280x720, the robots moving at real time; ` +
+        `${samples.map((x) => x.fps.toFixed(1)).join(' ')}); per frame: render call ${m.render_ms.toFixed(1)} ms, ` +
+        `${m.rebuilds_per_s.toFixed(1)} rebuilds/s of ${m.rebuild_ms.toFixed(1)} ms`);
+    };
     await sleep(6000);
-    const samples = [];
-    for (let k = 0; k < 3; k++) {
-      await sleep(1100);
-      samples.push(await page.evaluate(() => ({ fps: window.viewer.fps, ...window.viewer.timing })));
-    }
-    const m = samples.sort((a, b) => a.fps - b.fps)[1];
-    console.log(`N=${n}: ${m.fps.toFixed(1)} frames/s (1280x720, the robots moving at real time; ` +
-      `${samples.map((x) => x.fps.toFixed(1)).join(' ')}); per frame: render call ${m.render_ms.toFixed(1)} ms, ` +
-      `${m.rebuilds_per_s.toFixed(1)} rebuilds/s of ${m.rebuild_ms.toFixed(1)} ms`);
+    await sample('whole arena');
+    await page.mouse.move(640, 400);
+    const steps = Math.round(6 + 3 * Math.log2(n / 1000));
+    for (let k = 0; k < steps; k++) { await page.mouse.wheel({ deltaY: -400 }); await sleep(100); }
+    await sleep(2000);
+    const shown = await page.evaluate(() => window.viewer.drawnInFull);
+    await sample(`zoomed in (${shown} robots drawn in full)`);
     await browser.close();
     await stop(child);
   }

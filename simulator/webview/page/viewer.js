@@ -288,7 +288,7 @@ function rebuild() {
   const robots = state.scene ? state.scene.entities : [];
   const d = dotsFor(state.poses.length);
   const dp = d.geometry.attributes.position.array, dt = d.geometry.attributes.tint.array, de = d.geometry.attributes.extent.array;
-  let nd = 0;
+  let nd = 0, full = 0;
   linePoints.length = 0; lineColors.length = 0;
   const poses = state.poses;
   // Instances per look first (the meshes' sizes), then their matrices.
@@ -323,7 +323,9 @@ function rebuild() {
     if (!m) continue;
     for (const mesh of m.parts) mesh.setMatrixAt(m.n, bodyMatrix);
     m.owners[m.n++] = index;
+    if (robots[index] && robots[index].robot) full++;
   }
+  state.drawnInFull = full;
   d.geometry.setDrawRange(0, nd);
   for (const a of ['position', 'tint', 'extent']) d.geometry.attributes[a].needsUpdate = true;
   // Looks nobody has any more are let go.
@@ -358,9 +360,10 @@ const lineMaterial = new THREE.LineBasicMaterial({ vertexColors: true });
 // --- the arena ---
 let floor = null;
 // The <floor> entity's colours (the scene's "floor": cells of a centimetre, row 0 at the lowest
-// y), unlit and sampled to the nearest cell as in the OSMesa frames; a plain grey without one.
+// y), sampled to the nearest cell; a plain grey without one; unlit either way, as in the OSMesa
+// frames (and a lit full-screen floor costs software WebGL more than the robots).
 function floorMaterial(f) {
-  if (!f) return new THREE.MeshLambertMaterial({ color: 0xbfc2c8 });
+  if (!f) return new THREE.MeshBasicMaterial({ color: 0xbfc2c8 });
   const rgb = Uint8Array.from(atob(f.rgb), (c) => c.charCodeAt(0));
   const rgba = new Uint8Array(f.columns * f.rows * 4);
   for (let i = 0, j = 0; i < rgb.length; i += 3, j += 4) {
