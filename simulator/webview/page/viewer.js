@@ -243,7 +243,7 @@ function pixelsPerMetre() {
 const palette = ['#e6194b', '#3cb44b', '#ffe119', '#4363d8', '#f58231', '#911eb4', '#46f0f0', '#f032e6',
   '#bcf60c', '#fabebe', '#008080', '#e6beff', '#9a6324', '#fffac8', '#800000', '#aaffc3'];
 const labelColor = (i) => palette[i % palette.length];
-const trailColor = new THREE.Color(0x9ad0ff);
+const trailColor = new THREE.Color(0x2a6fc9);  // dark enough to show on the plain grey floor
 let fsmMarks = null, fsmCapacity = 0;
 const markGeometry = new THREE.CylinderGeometry(1, 1, 1, 20);
 function drawFsmMarks() {
