@@ -31,11 +31,18 @@ addEventListener('resize', () => {
 
 // Unit solids: a box of side 1, a cylinder of radius 1 and height 1 along y (turned onto z),
 // a sphere of radius 1.
-const unit = {
+// Two sets: fine, and coarse for entities a few dozen pixels wide (software WebGL pays for every
+// vertex: LEDs of 63 vertices on 300 foot-bots in view took half the frame).
+const units = [{
   [KIND_BOX]: new THREE.BoxGeometry(1, 1, 1),
   [KIND_CYLINDER]: new THREE.CylinderGeometry(1, 1, 1, 16),
   [KIND_SPHERE]: new THREE.SphereGeometry(1, 8, 6),
-};
+}, {
+  [KIND_BOX]: new THREE.BoxGeometry(1, 1, 1),
+  [KIND_CYLINDER]: new THREE.CylinderGeometry(1, 1, 1, 8),
+  [KIND_SPHERE]: new THREE.SphereGeometry(1, 4, 2),
+}];
+const COARSE_PIXELS = 48;  // an entity narrower than this on the screen is drawn coarse
 const litMaterial = new THREE.MeshLambertMaterial({ vertexColors: true });
 const glowMaterial = new THREE.MeshBasicMaterial({ vertexColors: true });
 const haloMaterial = new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.35, blending: THREE.AdditiveBlending, depthWrite: false });
@@ -95,7 +102,7 @@ function lookOf(solids) {
   const parts = [];
   for (let shading = 0; shading < 3; shading++) {
     const mine = solids.filter((x) => !x.line && x.shading === shading);
-    if (mine.length) parts.push({ shading, geometry: mergedGeometry(mine) });
+    if (mine.length) parts.push({ shading, geometry: units.map((unit) => mergedGeometry(mine, unit)) });
   }
   let radius = 0.01, largest = null;
   const glow = new Map();
@@ -114,7 +121,7 @@ function lookOf(solids) {
 
 // The solids' unit shapes, moved into the body frame and merged, each vertex in its solid's
 // colour.
-function mergedGeometry(solids) {
+function mergedGeometry(solids, unit) {
   let vertices = 0, indices = 0;
   for (const x of solids) { vertices += unit[x.kind].attributes.position.count; indices += unit[x.kind].index.count; }
   const position = new Float32Array(3 * vertices), normal = new Float32Array(3 * vertices), color = new Float32Array(3 * vertices);
@@ -183,23 +190,24 @@ function applyFrame(buffer) {
 }
 
 // --- instanced meshes, refilled when a frame changed something or the view moved ---
-// Per look in use: an instanced mesh per material part, and which entity each instance is.
-const meshes = new Map();  // look id -> { look, parts: [InstancedMesh], owners, capacity, n }
+// Per look and detail in use: an instanced mesh per material part, and which entity each
+// instance is.
+const meshes = new Map();  // 2 x look id + detail (0 fine, 1 coarse) -> { parts: [InstancedMesh], owners, capacity, n }
 let lines = null;
-function meshesFor(id, look, count) {
-  let m = meshes.get(id);
+function meshesFor(key, look, count) {
+  let m = meshes.get(key);
   if (!m || m.capacity < count) {
     if (m) for (const mesh of m.parts) { scene.remove(mesh); mesh.dispose(); }
     const capacity = Math.max(16, Math.ceil(count * 1.5));
     const parts = look.parts.map((part) => {
-      const mesh = new THREE.InstancedMesh(part.geometry, materials[part.shading], capacity);
+      const mesh = new THREE.InstancedMesh(part.geometry[key % 2], materials[part.shading], capacity);
       mesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
       mesh.frustumCulled = false;
       scene.add(mesh);
       return mesh;
     });
-    m = { look, parts, owners: new Int32Array(capacity), capacity, n: 0 };
-    meshes.set(id, m);
+    m = { parts, owners: new Int32Array(capacity), capacity, n: 0 };
+    meshes.set(key, m);
   }
   return m;
 }
@@ -293,13 +301,15 @@ function rebuild() {
   const poses = state.poses;
   // Instances per look first (the meshes' sizes), then their matrices.
   const counts = new Map();
+  const keyOf = (id, look) => 2 * id + (2 * look.radius * ppm < COARSE_PIXELS ? 1 : 0);
   for (let index = 0; index < poses.length; index++) {
     const pose = poses[index];
-    if (pose) counts.set(pose.look, (counts.get(pose.look) || 0) + 1);
+    const look = pose && state.looks.get(pose.look);
+    if (look) { const key = keyOf(pose.look, look); counts.set(key, (counts.get(key) || 0) + 1); }
   }
-  for (const [id, count] of counts) {
-    const look = state.looks.get(id);
-    if (look && look.parts.length) meshesFor(id, look, count);
+  for (const [key, count] of counts) {
+    const look = state.looks.get(Math.floor(key / 2));
+    if (look.parts.length) meshesFor(key, look, count);
   }
   for (let index = 0; index < poses.length; index++) {
     const pose = poses[index];
@@ -319,7 +329,7 @@ function rebuild() {
       linePoints.push(x.a.clone().applyMatrix4(bodyMatrix), x.b.clone().applyMatrix4(bodyMatrix));
       lineColors.push(x.color, x.color);
     }
-    const m = meshes.get(pose.look);
+    const m = meshes.get(keyOf(pose.look, look));
     if (!m) continue;
     for (const mesh of m.parts) mesh.setMatrixAt(m.n, bodyMatrix);
     m.owners[m.n++] = index;
