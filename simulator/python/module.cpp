@@ -33,6 +33,7 @@
 #include "common/control_interface/ci_differential_steering_actuator.h"
 #include "common/control_interface/ci_leds_actuator.h"
 #include "common/control_interface/ci_range_and_bearing_sensor.h"
+#include "simulator/compat_xml.h"
 #include "simulator/entity.h"
 #include "simulator/python/devices.h"
 #include "simulator/python/recording.h"
@@ -255,6 +256,9 @@ class Core {
     py::gil_scoped_release release;
     ConfigDocument doc = args.path ? ConfigDocument::LoadFile(*args.path) : ConfigDocument::Parse(*args.text, args.name);
     for (const auto& o : args.overrides) doc.ApplyOverride(o);
+    // An ARGoS3 file is translated as `swarmanoid argos3 -c` translates it: its relative paths
+    // against the working folder, its notices logged.
+    sim::TranslateArgos3AndNotify(doc);
     simulation_ = std::make_unique<sim::Simulation>();
     link_->simulation = simulation_.get();
     RegisterControllers();

@@ -165,3 +165,35 @@ def test_a_cpp_controller_run_gives_its_wheels_trajectory(tmp_path):
     sim.step(5)
     moved = np.hypot(sim.poses()["x"] - start["x"], sim.poses()["y"] - start["y"])
     assert np.all(moved > 0.015)  # 5 ticks at 3 and 5 cm/s
+
+
+ARGOS3_XML = """<?xml version="1.0" ?>
+<argos-configuration>
+  <framework><system threads="0" /><experiment length="2" ticks_per_second="10" random_seed="4" /></framework>
+  <controllers>
+    <test_wheels_controller id="c" library="libtest_controllers">
+      <actuators><differential_steering implementation="default" /></actuators>
+      <params left="5" right="5" />
+    </test_wheels_controller>
+  </controllers>
+  <arena size="2,2,1" center="0,0,0.5">
+    <foot-bot id="fb0"><body position="0,0,0" orientation="0,0,0" /><controller config="c" /></foot-bot>
+  </arena>
+  <physics_engines><dynamics2d id="dyn2d" /></physics_engines>
+  <visualization><qt-opengl /></visualization>
+</argos-configuration>
+"""
+
+
+def test_an_argos3_file_is_translated_as_the_command_line_translates_it(tmp_path, monkeypatch):
+    # ARGoS3's <dynamics2d> and <qt-opengl> are not swarmanoid's: only the translation makes the
+    # file load, and the run is the command line's.
+    (tmp_path / "x.argos").write_text(ARGOS3_XML)
+    monkeypatch.chdir(tmp_path)
+    sim = sw.Simulation("x.argos", out=tmp_path / "py")
+    sim.run()
+    assert sim.tick == 20
+    x = sim.robot("fb0").pose[0]
+    assert x == pytest.approx(0.05 * 2.0, abs=1e-9)  # 5 cm/s for 2 s, straight ahead
+    status, output = cli("argos3", "-c", "x.argos", "-z", "--out", tmp_path / "cli", cwd=tmp_path)
+    assert status == 0, output
