@@ -193,7 +193,7 @@ def test_an_argos3_file_is_translated_as_the_command_line_translates_it(tmp_path
     sim = sw.Simulation("x.argos", out=tmp_path / "py")
     sim.run()
     assert sim.tick == 20
-    x = sim.robot("fb0").pose[0]
+    x = sim.robot("fb0").pose["x"]
     assert x == pytest.approx(0.05 * 2.0, abs=1e-9)  # 5 cm/s for 2 s, straight ahead
     status, output = cli("argos3", "-c", "x.argos", "-z", "--out", tmp_path / "cli", cwd=tmp_path)
     assert status == 0, output
