@@ -32,17 +32,20 @@ extern "C" {
 #include <lualib.h>
 }
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/utility/errors.h"
 
 namespace swarmanoid {
 class CCI_RobotState;
+class FSM;
 }  // namespace swarmanoid
 
 namespace swarmanoid::lua {
@@ -152,6 +155,12 @@ class Context {
   bool Charge(std::size_t bytes);
   void Refund(std::size_t bytes);
 
+  // The script's live fsm{} machines, in the order they were made (the controller reports their
+  // current states to viewers: CCI_Controller::CurrentStates).
+  void AddMachine(const FSM* machine) { machines_.push_back(machine); }
+  void RemoveMachine(const FSM* machine) { machines_.erase(std::remove(machines_.begin(), machines_.end(), machine), machines_.end()); }
+  const std::vector<const FSM*>& Machines() const { return machines_; }
+
   // A binding caught a C++ exception: remember its kind for the host's rethrow.
   void NoteLogicError() { logic_error_ = true; }
 
@@ -163,6 +172,7 @@ class Context {
   static int CallDepth();
 
  private:
+  std::vector<const FSM*> machines_;
   // The bottom of the main thread's stack belongs to the host: the message handler of every
   // call, the globals, robot.state and the string "step".
   static constexpr int kHandlerSlot = 1, kGlobalsSlot = 2, kHandleSlot = 3, kStepNameSlot = 4,

@@ -1,5 +1,7 @@
 #include "plugins/controllers/lua/lua_controller.h"
 
+#include "common/behavioral_toolkit/fsm.h"
+
 #include "plugins/controllers/lua/lua_argos3.h"
 #include "plugins/controllers/lua/lua_robot.h"
 #include "plugins/controllers/lua/lua_toolkit.h"
@@ -110,6 +112,11 @@ void LuaController::Reset() {
 
 void LuaController::Destroy() {
   if (context_ && !context_->Stopped()) context_->CallIfDefined("destroy", 0);
+}
+
+void LuaController::CurrentStates(std::vector<MachineState>& out) const {
+  if (!context_) return;
+  for (const FSM* machine : context_->Machines()) out.push_back({machine->Name(), machine->GetStateName()});
 }
 
 }  // namespace swarmanoid::lua

@@ -31,6 +31,8 @@ class LuaController : public CCI_Controller {
   void ControlStep() override;
   void Reset() override;
   void Destroy() override;
+  // The script's fsm{} machines' current states.
+  void CurrentStates(std::vector<MachineState>& out) const override;
 
   static std::vector<ParameterSpec> DeclaredParameters();
   // The kind of robot the configured devices belong to; InputError when they mix kinds.

@@ -356,6 +356,7 @@ int NewFsm(lua_State* L) {
 
   FsmBox& box = *new (lua_newuserdatauv(L, sizeof(FsmBox), 1)) FsmBox{FSM(name)};
   FSM& machine = box.machine;
+  Context::Of(L).AddMachine(&machine);
   luaL_setmetatable(L, kFsmMeta);
   ChargeFsm(L, box, kFsmCharge);
   const int self = lua_gettop(L);
@@ -608,6 +609,7 @@ int FsmStates(lua_State* L) {
 int FsmGc(lua_State* L) {
   auto* box = static_cast<FsmBox*>(Context::Of(L).TestUserdata(L, 1, Context::Meta::kFsm));
   if (box && box->alive) {
+    Context::Of(L).RemoveMachine(&box->machine);
     box->machine.~FSM();
     box->alive = false;
     Context::Of(L).Refund(box->charged);

@@ -70,7 +70,18 @@ TEST_CASE("the utilities of the plugin registry from a script: functions, object
 TEST_CASE("the toolkit from a script: behaviors, state copies, reports, the FSM") {
   LogCapture log;
   auto s = Load(LuaExperiment(kScripts + "toolkit.lua").Text());
+  // The script's machine is reported in its start state before any transition (what viewers
+  // show at tick 0), and in its new state after one.
+  const auto current = [&](const std::string& machine) {
+    std::vector<CCI_Controller::MachineState> states;
+    s->GetSpace().Find("fb0")->controllable->Controller().CurrentStates(states);
+    for (const auto& m : states)
+      if (m.machine == machine) return m.state;
+    return std::string("(none)");
+  };
+  CHECK(current("counter") == "even");
   for (int t = 0; t < 5; ++t) s->Step();
+  CHECK(current("counter") == "odd");
   CHECK_THAT(log.Text(), ContainsSubstring("[fb0] toolkit ok"));
   // state:set_leds("blue") reached the robot.
   const sim::Entity* fb0 = s->GetSpace().Find("fb0");
