@@ -1,12 +1,15 @@
 // Loop functions that add entities in their Init (Simulation::AddEntityElement): the robots they
 // add get an engine, their devices and their controller, as the file's own; the index and the
-// placement checks see them; Reset removes them and the loop functions' Init adds them again; a
-// fault names the element; adding during the run is refused.
+// placement checks see them, a light they add is sensed; Reset removes them and the loop
+// functions' Init adds them again; a fault names the element; adding during the run is refused.
+#include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <cmath>
 #include <string>
 
+#include "common/robots/footbot/ci_footbot_light_sensor.h"
 #include "integration/harness.h"
 #include "simulator/entity.h"
 
@@ -25,6 +28,9 @@ std::string AddingExperiment(const std::string& added, const std::string& lf_att
 <framework><experiment length="3" ticks_per_second="10" random_seed="3"/></framework>
 <controllers><test_wheels_controller id="wc" library=")" + kPlugins + R"(/libtest_controllers.so">
   <actuators><differential_steering/></actuators><params left="10" right="6"/>
+</test_wheels_controller>
+<test_wheels_controller id="lc" library=")" + kPlugins + R"(/libtest_controllers.so">
+  <actuators><differential_steering/></actuators><sensors><footbot_light/></sensors>
 </test_wheels_controller></controllers>
 <loop_functions library=")" + kPlugins + R"(/libtest_loop_functions.so" label="test_adding_loop_functions" )" +
          lf_attributes + R"(>
@@ -108,4 +114,16 @@ TEST_CASE("loop functions: adding an entity during the run is refused", "[loop_f
   auto s = Load(AddingExperiment("", R"(add_at="2")"));
   s->Step();
   CHECK_THROWS_WITH(s->Step(), ContainsSubstring("AddEntityElement is too late"));
+}
+
+TEST_CASE("loop functions: a light they add is seen by the light sensors", "[loop_functions]") {
+  // late_eye (a light sensor) faces a light the loop functions add 1 m ahead of it at its ring's
+  // height: 1 / (1 + 1) = 0.5 times the cosine on its front sensors.
+  auto s = Load(AddingExperiment(R"(<foot-bot id="late_eye"><body position="-1,1,0"/><controller config="lc"/></foot-bot>
+  <light id="late_sun" intensity="1"><body position="0,1,0.12"/></light>)"));
+  s->Step();
+  const sim::Entity& eye = *s->GetSpace().Find("late_eye");
+  const auto* light = dynamic_cast<const CCI_FootBotLightSensor*>(&eye.controllable->sensors.at(0)->Interface());
+  REQUIRE(light != nullptr);
+  CHECK(light->GetReadings()[0].value == Catch::Approx(0.5 * std::cos(7.5 * math::kPi / 180)).margin(1e-12));
 }

@@ -14,8 +14,8 @@
 // light behind a sensor reads 0 on it, a light straight above reads 0 everywhere. The sum is
 // clamped to [0, 1]; with noise_level > 0 a uniform value in [-noise_level, noise_level] is
 // added to each reading, clamped again. Cost: the lights (few), each with one occlusion walk.
-// The lights are those of the space when the sensor is attached (lights the loop functions add
-// later are not among them).
+// The lights are those of the space when the run starts (the first Update): lights the loop
+// functions add count too.
 #include <algorithm>
 #include <array>
 #include <string>
@@ -45,10 +45,15 @@ class LightRing : public TInterface, public sim::SimulatedSensor {
       cos_[i] = this->readings_[i].angle.Cos();
       sin_[i] = this->readings_[i].angle.Sin();
     }
-    for (sim::Entity* light : space_->Lights()) lights_.push_back({light, light->FindPart<sim::LightPart>()});
+    lights_.clear();
+    lights_known_ = false;
   }
 
   void Update() override {
+    if (!lights_known_) {
+      for (sim::Entity* light : space_->Lights()) lights_.push_back({light, light->FindPart<sim::LightPart>()});
+      lights_known_ = true;
+    }
     std::array<double, kNum> sum{};
     const sim::BodyPart& b = robot_->body;
     const math::Vector3 origin = b.position + math::Vector3(0, 0, height_m_);
@@ -94,6 +99,7 @@ class LightRing : public TInterface, public sim::SimulatedSensor {
   std::string stream_;
   double half_distance_ = 1.0, range_ = 5.0, noise_level_ = 0.0;
   bool check_occlusions_ = true;
+  bool lights_known_ = false;
   RandomStream random_;
   std::array<double, kNum> cos_{}, sin_{};
   std::vector<Light> lights_;
