@@ -100,7 +100,7 @@ TEST_CASE("loop functions: Reset removes what they added and their Init adds it 
 TEST_CASE("loop functions: an entity they add that does not fit is an error naming its element", "[loop_functions]") {
   // Onto fb0.
   CHECK_THAT(LoadError(AddingExperiment(R"(<foot-bot id="onto"><body position="-0.5,-0.5,0"/><controller config="wc"/></foot-bot>)")),
-             ContainsSubstring("test.xml:8: <foot-bot>") && ContainsSubstring("overlaps 'fb0'"));
+             ContainsSubstring("test.xml:11: <foot-bot>") && ContainsSubstring("overlaps 'fb0'"));
   CHECK_THAT(LoadError(AddingExperiment(R"(<foot-bot id="fb0"><body position="1,1,0"/><controller config="wc"/></foot-bot>)")),
              ContainsSubstring("duplicate id 'fb0'"));
   CHECK_THAT(LoadError(AddingExperiment(R"(<foot-bot id="x"><body position="1,1,0"/><controller config="nope"/></foot-bot>)")),
