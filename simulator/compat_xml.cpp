@@ -174,13 +174,16 @@ class Translator {
   }
 
   // Controllers read their input files in Init with the working folder set to the run's output
-  // folder: a <params> attribute (at any depth) naming an existing file relative to the working
-  // folder, as ARGoS3 would open it, is given as its absolute path. Nothing else is touched (an
-  // output name does not exist yet).
+  // folder: a <params> attribute (at any depth) naming an existing file inside the working folder,
+  // as ARGoS3 would open it, is given as its absolute path. Nothing else is touched (an output
+  // name does not exist yet; a name climbing out of the working folder stays relative).
   void InputFiles(XMLElement* e) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       const std::string value = a->Value();
       if (value.empty() || value.size() > 4096 || fs::path(value).is_absolute()) continue;
+      // Within the working folder only: a name that climbs out of it ("../x") stays as it is.
+      const fs::path relative = fs::path(value).lexically_normal();
+      if (relative.empty() || *relative.begin() == "..") continue;
       std::error_code ec;
       const fs::path candidate = fs::path(cwd_) / value;
       if (!fs::is_regular_file(candidate, ec)) continue;

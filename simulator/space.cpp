@@ -124,6 +124,7 @@ Entity& Space::Add(std::unique_ptr<Entity> entity) {
 
 void Space::Truncate(std::size_t first) {
   if (placing_) throw LogicError("Space::Truncate while placing");
+  if (!indexed_) throw LogicError("Space::Truncate before BuildIndex");
   if (first >= entities_.size()) return;
   for (std::size_t i = first; i < entities_.size(); ++i) {
     const Entity& e = *entities_[i];
@@ -135,22 +136,7 @@ void Space::Truncate(std::size_t first) {
   lights_.erase(std::remove_if(lights_.begin(), lights_.end(), later), lights_.end());
   entities_.resize(first);
   body_of_entity_.resize(first);
-  if (indexed_) {
-    BuildIndex();
-    return;
-  }
-  // Before the index: the placement grid again, of the bodies that stay.
-  std::vector<BodyRecord> kept;
-  placement_cells_.clear();
-  placement_large_.clear();
-  for (std::uint32_t b = 0; b < bodies_.size(); ++b)
-    if (bodies_[b].entity < first) {
-      body_of_entity_[bodies_[b].entity] = static_cast<std::uint32_t>(kept.size());
-      kept.push_back(bodies_[b]);
-    }
-  bodies_ = std::move(kept);
-  for (std::uint32_t b = 0; b < bodies_.size(); ++b)
-    if (entities_[bodies_[b].entity]->body.solid) AddToPlacement(b);
+  BuildIndex();
 }
 
 void Space::AddToPlacement(std::uint32_t body) {

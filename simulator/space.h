@@ -87,7 +87,8 @@ class Space {
   // InputError for a second entity with a FloorPart. After BuildIndex, the index is built
   // again with it (entities added by the loop functions before the run starts).
   Entity& Add(std::unique_ptr<Entity> entity);
-  // Removes the entities of index `first` and above (the last ones added), re-indexing.
+  // Removes the entities of index `first` and above (the last ones added), re-indexing (after
+  // BuildIndex: Reset's removal of what the loop functions added).
   void Truncate(std::size_t first);
   Entity* Find(const std::string& id) const;
   const std::vector<std::unique_ptr<Entity>>& Entities() const { return entities_; }

@@ -173,19 +173,35 @@ bool CSession::MoveTo(sw::sim::Entity& e, const CVector3& position, const CQuate
 
 namespace {
 
-std::string Triple(Real a, Real b, Real c) {
+// A number as an attribute, to the last bit.
+std::string Number(Real v) {
   std::ostringstream s;
   s.precision(17);
-  s << a << "," << b << "," << c;
+  s << v;
   return s.str();
+}
+std::string Triple(Real a, Real b, Real c) { return Number(a) + "," + Number(b) + "," + Number(c); }
+
+// A value between double quotes: ids come from the loop functions' code.
+std::string Quoted(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) {
+    switch (c) {
+      case '"': out += "&quot;"; break;
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      default: out += c;
+    }
+  }
+  return out + "\"";
 }
 
 // The <body> of an entity ARGoS3 code made: position (m), orientation as yaw, pitch, roll (deg).
 std::string BodyXml(const CVector3& position, const CQuaternion& orientation) {
   CRadians z, y, x;
   orientation.ToEulerAngles(z, y, x);
-  return "<body position=\"" + Triple(position.GetX(), position.GetY(), position.GetZ()) + "\" orientation=\"" +
-         Triple(ToDegrees(z).GetValue(), ToDegrees(y).GetValue(), ToDegrees(x).GetValue()) + "\"/>";
+  return "<body position=" + Quoted(Triple(position.GetX(), position.GetY(), position.GetZ())) + " orientation=" +
+         Quoted(Triple(ToDegrees(z).GetValue(), ToDegrees(y).GetValue(), ToDegrees(x).GetValue())) + "/>";
 }
 
 }  // namespace
@@ -206,47 +222,53 @@ void CSession::AddEntity(CEntity& entity) {
                                          "this build: add it in Init and move it out of the way (MoveEntity)");
   }
   std::string type, xml;
+  const auto movable = [](const CEmbodiedEntity& b) { return Quoted(b.IsMovable() ? "true" : "false"); };
   if (auto* robot = dynamic_cast<CRobotEntity*>(&entity)) {
     type = robot->GetTypeDescription();
-    xml = "<" + type + " id=\"" + id + "\">" + BodyXml(robot->GetInitPosition(), robot->GetInitOrientation()) +
-          "<controller config=\"" + robot->GetControllableEntity().GetControllerId() + "\"/></" + type + ">";
+    xml = "<" + type + " id=" + Quoted(id) + ">" + BodyXml(robot->GetInitPosition(), robot->GetInitOrientation()) +
+          "<controller config=" + Quoted(robot->GetControllableEntity().GetControllerId()) + "/></" + type + ">";
   } else if (auto* box = dynamic_cast<CBoxEntity*>(&entity)) {
     type = "box";
-    xml = "<box id=\"" + id + "\" size=\"" + Triple(box->GetSize().GetX(), box->GetSize().GetY(), box->GetSize().GetZ()) +
-          "\" movable=\"" + (box->GetEmbodiedEntity().IsMovable() ? "true" : "false") + "\" mass=\"" +
-          ToString(box->GetMass()) + "\">" + BodyXml(box->GetInitPosition(), box->GetInitOrientation()) + "</box>";
+    xml = "<box id=" + Quoted(id) + " size=" + Quoted(Triple(box->GetSize().GetX(), box->GetSize().GetY(), box->GetSize().GetZ())) +
+          " movable=" + movable(box->GetEmbodiedEntity()) + " mass=" + Quoted(Number(box->GetMass())) + ">" +
+          BodyXml(box->GetInitPosition(), box->GetInitOrientation()) + "</box>";
   } else if (auto* cylinder = dynamic_cast<CCylinderEntity*>(&entity)) {
     type = "cylinder";
-    xml = "<cylinder id=\"" + id + "\" radius=\"" + ToString(cylinder->GetRadius()) + "\" height=\"" +
-          ToString(cylinder->GetHeight()) + "\" movable=\"" +
-          (cylinder->GetEmbodiedEntity().IsMovable() ? "true" : "false") + "\" mass=\"" + ToString(cylinder->GetMass()) +
-          "\">" + BodyXml(cylinder->GetInitPosition(), cylinder->GetInitOrientation()) + "</cylinder>";
+    xml = "<cylinder id=" + Quoted(id) + " radius=" + Quoted(Number(cylinder->GetRadius())) +
+          " height=" + Quoted(Number(cylinder->GetHeight())) + " movable=" + movable(cylinder->GetEmbodiedEntity()) +
+          " mass=" + Quoted(Number(cylinder->GetMass())) + ">" +
+          BodyXml(cylinder->GetInitPosition(), cylinder->GetInitOrientation()) + "</cylinder>";
   } else if (auto* light = dynamic_cast<CLightEntity*>(&entity)) {
     type = "light";
     const CColor c = light->GetColor();
-    xml = "<light id=\"" + id + "\" color=\"" + std::to_string(c.GetRed()) + "," + std::to_string(c.GetGreen()) + "," +
-          std::to_string(c.GetBlue()) + "\" intensity=\"" + ToString(light->GetIntensity()) + "\">" +
-          BodyXml(light->GetPosition(), CQuaternion()) + "</light>";
+    xml = "<light id=" + Quoted(id) + " color=" +
+          Quoted(std::to_string(c.GetRed()) + "," + std::to_string(c.GetGreen()) + "," + std::to_string(c.GetBlue())) +
+          " intensity=" + Quoted(Number(light->GetIntensity())) + ">" + BodyXml(light->GetPosition(), CQuaternion()) +
+          "</light>";
   } else {
     failed_.push_back(std::move(owned));
     THROW_ARGOSEXCEPTION("AddEntity(" << id << "): entities of type \"" << entity.GetTypeDescription()
                                       << "\" cannot be added here; foot-bots, eye-bots, e-pucks, boxes, cylinders "
                                          "and lights can");
   }
-  auto element = std::make_unique<sw::ConfigDocument>(
-      sw::ConfigDocument::Parse(xml, "the loop functions' AddEntity(" + id + ")"));
-  sw::sim::Entity* added = nullptr;
+  std::unique_ptr<sw::ConfigDocument> element;
   try {
-    added = &simulation_.AddEntityElement(element->Root(), true);
+    element = std::make_unique<sw::ConfigDocument>(
+        sw::ConfigDocument::Parse(xml, "the loop functions' AddEntity(" + id + ")"));
+    Build(entity, *element);
   } catch (const std::exception& e) {
     failed_.push_back(std::move(owned));
     THROW_ARGOSEXCEPTION("AddEntity(" << id << "): " << e.what());
   }
-  entity.SetSwarmanoidEntity(added);
   Index(entity, type);
-  by_entity_[added] = &entity;
   wrappers_.push_back(std::move(owned));
   added_.push_back({&entity, std::move(element)});
+}
+
+void CSession::Build(CEntity& wrapper, const sw::ConfigDocument& element) {
+  sw::sim::Entity& added = simulation_.AddEntityElement(element.Root(), true);
+  wrapper.SetSwarmanoidEntity(&added);
+  by_entity_[&added] = &wrapper;
 }
 
 // CSimulator::Reset: the simulation's Reset removed what the loop functions added, and their
@@ -255,14 +277,11 @@ void CSession::AddEntitiesAgain() {
   for (SAdded& a : added_) {
     for (auto it = by_entity_.begin(); it != by_entity_.end();)
       it = it->second == a.Wrapper ? by_entity_.erase(it) : std::next(it);
-    sw::sim::Entity* added = nullptr;
     try {
-      added = &simulation_.AddEntityElement(a.Element->Root(), true);
+      Build(*a.Wrapper, *a.Element);
     } catch (const std::exception& e) {
       THROW_ARGOSEXCEPTION("Reset: AddEntity(" << a.Wrapper->GetId() << ") again: " << e.what());
     }
-    a.Wrapper->SetSwarmanoidEntity(added);
-    by_entity_[added] = a.Wrapper;
   }
 }
 

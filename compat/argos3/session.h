@@ -81,6 +81,8 @@ class CSession {
  private:
   void Wrap(swarmanoid::sim::Entity& entity);
   void Index(CEntity& wrapper, const std::string& type);
+  // Builds the swarmanoid entity of an entity AddEntity took, from its element, and links them.
+  void Build(CEntity& wrapper, const swarmanoid::ConfigDocument& element);
 
   swarmanoid::sim::Simulation& simulation_;
   CSpace space_;

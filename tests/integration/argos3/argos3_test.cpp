@@ -366,7 +366,7 @@ TEST_CASE("ARGoS3 layer: a controller's <params> naming a file of the working fo
       "<controllers>\n<test_walker_controller id=\"w\" library=\"build/controllers/test_walker/libtest_walker\">\n"
       "<actuators><differential_steering implementation=\"default\" /><leds implementation=\"default\" /></actuators>\n"
       "<sensors><footbot_proximity implementation=\"default\" /><footbot_motor_ground implementation=\"default\" /></sensors>\n"
-      "<params threshold=\"0.1\" output=\"mine.txt\"><table file=\"build/controllers/test_walker/libtest_walker.so\" /></params>\n"
+      "<params threshold=\"0.1\" output=\"mine.txt\" up=\"../argos3/build/controllers/test_walker/libtest_walker.so\"><table file=\"build/controllers/test_walker/libtest_walker.so\" /></params>\n"
       "</test_walker_controller>\n</controllers>\n"
       "<arena size=\"2,2,1\" center=\"0,0,0.5\"><floor id=\"floor\" source=\"loop_functions\" />\n"
       "<foot-bot id=\"f\"><body position=\"0,0,0\" orientation=\"0,0,0\" /><controller config=\"w\" /></foot-bot>\n"
@@ -384,6 +384,8 @@ TEST_CASE("ARGoS3 layer: a controller's <params> naming a file of the working fo
   // A name that is no file of the working folder stays as it is (an output, say).
   CHECK(params.GetText("output") == "mine.txt");
   CHECK(params.GetText("threshold") == "0.1");
+  // A file reached by climbing out of the working folder is not given: it stays relative.
+  CHECK(params.GetText("up") == "../argos3/build/controllers/test_walker/libtest_walker.so");
 }
 
 const std::string kPlace = std::string(SWARMANOID_SOURCE_DIR) + "/tests/argos3/experiments/place.argos";
